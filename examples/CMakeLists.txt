@@ -1,0 +1,2 @@
+add_executable(rimless_wheel_example rimless_wheel.cpp)
+target_link_libraries(rimless_wheel_example PRIVATE gaitcycle)

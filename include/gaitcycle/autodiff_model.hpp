@@ -1,0 +1,129 @@
+#pragma once
+// AutoDiffModel<Walker>: turns a walker written once, templated on the scalar type, into
+// a HybridModel whose Jacobians (df/dx, df/dp, dg/dx, dg/dp, dDelta/dx, dDelta/dp) come
+// from Eigen's forward-mode AutoDiff. This is how every walker in problems/ is built, and
+// how a user's own walker plugs in.
+//
+// A Walker is a class with
+//   static constexpr int kStateDim, kParamDim;
+//   static ModelInfo info();
+//   template <class T> static State<T> flow(int phase, const State<T>&, const Params<T>&);
+//   template <class T> static T guard(int phase, const State<T>&, const Params<T>&);
+//   template <class T> static State<T> reset(int phase, const State<T>&, const Params<T>&);
+//   static GuardDirection guard_direction(int phase);
+//   static bool event_admissible(int phase, const State<double>&, const Params<double>&);
+//   static FallKind check_fall(int phase, const State<double>&, const Params<double>&);
+// where State<T> = Eigen::Matrix<T, kStateDim, 1> and Params<T> = Eigen::Matrix<T, kParamDim, 1>.
+// See examples/rimless_wheel.cpp for a complete user-defined walker.
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "gaitcycle/hybrid_model.hpp"
+
+namespace gaitcycle {
+
+template <class Walker>
+class AutoDiffModel final : public HybridModel {
+ public:
+  static constexpr int N = Walker::kStateDim;
+  static constexpr int M = Walker::kParamDim;
+  template <class T>
+  using State = Eigen::Matrix<T, N, 1>;
+  template <class T>
+  using Params = Eigen::Matrix<T, M, 1>;
+
+  AutoDiffModel() : info_(Walker::info()) {}
+
+  const ModelInfo& info() const override { return info_; }
+
+  void flow(int phase, const double* x, const double* p, double* dx, double* dfdx,
+            double* dfdp) const override {
+    if (dfdp) {
+      Jacobian<N + M>(x, p, dx, dfdx, dfdp, [phase](const auto& xs, const auto& ps) {
+        return Walker::flow(phase, xs, ps);
+      });
+    } else if (dfdx) {
+      Jacobian<N>(x, p, dx, dfdx, nullptr, [phase](const auto& xs, const auto& ps) {
+        return Walker::flow(phase, xs, ps);
+      });
+    } else {
+      Eigen::Map<State<double>> out(dx);
+      out = Walker::flow(phase, AsState(x), AsParams(p));
+    }
+  }
+
+  double guard(int phase, const double* x, const double* p, double* dgdx,
+               double* dgdp) const override {
+    if (!dgdx && !dgdp) return Walker::guard(phase, AsState(x), AsParams(p));
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N + M, 1>>;
+    State<AD> xs;
+    Params<AD> ps;
+    Seed(x, p, xs, ps);
+    const AD g = Walker::guard(phase, xs, ps);
+    for (int i = 0; i < N && dgdx; ++i) dgdx[i] = g.derivatives()[i];
+    for (int j = 0; j < M && dgdp; ++j) dgdp[j] = g.derivatives()[N + j];
+    return g.value();
+  }
+
+  GuardDirection guard_direction(int phase) const override {
+    return Walker::guard_direction(phase);
+  }
+
+  bool event_admissible(int phase, const double* x, const double* p) const override {
+    return Walker::event_admissible(phase, AsState(x), AsParams(p));
+  }
+
+  void reset(int phase, const double* x, const double* p, double* xplus, double* dRdx,
+             double* dRdp) const override {
+    if (!dRdx && !dRdp) {
+      Eigen::Map<State<double>> out(xplus);
+      out = Walker::reset(phase, AsState(x), AsParams(p));
+      return;
+    }
+    Jacobian<N + M>(x, p, xplus, dRdx, dRdp, [phase](const auto& xs, const auto& ps) {
+      return Walker::reset(phase, xs, ps);
+    });
+  }
+
+  FallKind check_fall(int phase, const double* x, const double* p) const override {
+    return Walker::check_fall(phase, AsState(x), AsParams(p));
+  }
+
+ private:
+  static State<double> AsState(const double* x) { return Eigen::Map<const State<double>>(x); }
+  static Params<double> AsParams(const double* p) { return Eigen::Map<const Params<double>>(p); }
+
+  // Seeds the first N derivative directions with x and, if D == N + M, the next M with p.
+  template <class AD>
+  static void Seed(const double* x, const double* p, State<AD>& xs, Params<AD>& ps) {
+    constexpr int D = AD::DerType::RowsAtCompileTime;
+    using Der = Eigen::Matrix<double, D, 1>;
+    for (int i = 0; i < N; ++i) xs[i] = AD(x[i], D, i);
+    for (int j = 0; j < M; ++j)
+      ps[j] = (D == N + M) ? AD(p[j], D, N + j) : AD(p[j], Der::Zero());
+  }
+
+  // Evaluates a vector function F(x, p) -> State and its Jacobians with D directions.
+  template <int D, class F>
+  static void Jacobian(const double* x, const double* p, double* value, double* dx, double* dp,
+                       const F& fn) {
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>;
+    State<AD> xs;
+    Params<AD> ps;
+    Seed(x, p, xs, ps);
+    const State<AD> out = fn(xs, ps);
+    Eigen::Map<Eigen::Matrix<double, N, N>> jx(dx);
+    for (int i = 0; i < N; ++i) {
+      value[i] = out[i].value();
+      if (dx) jx.row(i) = out[i].derivatives().template head<N>().transpose();
+      if constexpr (D == N + M) {
+        for (int j = 0; j < M && dp; ++j) dp[i + N * j] = out[i].derivatives()[N + j];
+      }
+    }
+  }
+
+  ModelInfo info_;
+};
+
+}  // namespace gaitcycle

@@ -1,0 +1,41 @@
+#pragma once
+// Named, documented, range-checked model parameters. A model lists its parameters as
+// ParameterSpecs; a parameter vector is ordered like that list. Names make every
+// parameter addressable from problem files, `--set` and (later) continuation.
+
+#include <Eigen/Core>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace gaitcycle {
+
+struct ParameterSpec {
+  std::string name;         ///< e.g. "gamma"
+  std::string description;  ///< meaning and unit, e.g. "slope angle [rad]"
+  double default_value = 0.0;
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool lower_inclusive = true;
+  bool upper_inclusive = true;
+
+  bool accepts(double value) const;
+  /// Human-readable accepted range, e.g. "[0, 1)".
+  std::string range_text() const;
+};
+
+/// Index of `name` in `specs`, or throws InvalidInput listing the known names.
+int parameter_index(const std::vector<ParameterSpec>& specs, const std::string& name,
+                    const std::string& model_name);
+
+/// Throws InvalidInput if `value` is non-finite or outside the spec's range.
+void validate_parameter(const ParameterSpec& spec, double value, const std::string& model_name);
+
+/// Builds the parameter vector: defaults, overridden by `given` (all names checked), each
+/// value validated.
+Eigen::VectorXd make_parameter_vector(const std::vector<ParameterSpec>& specs,
+                                      const std::map<std::string, double>& given,
+                                      const std::string& model_name);
+
+}  // namespace gaitcycle

@@ -1,0 +1,50 @@
+#pragma once
+// A problem file (JSON) names a model, its parameters, an optional guess and the solver
+// options. Every field is checked; an unknown key, a wrong type or an out-of-range value
+// throws InvalidInput naming the file, the field, the value and what is accepted.
+//
+//   {
+//     "description": "free text",
+//     "model": "simplest",
+//     "params": {"gamma": 0.009},
+//     "guess": {"state": [0.2, 0.4, -0.2, -0.016], "period": 3.9},
+//     "integrator": {"abs_tol": 1e-10, "rel_tol": 1e-10, "max_phase_time": 30,
+//                    "initial_dt": 1e-3, "max_dt": 0, "output_dt": 0},
+//     "newton": {"max_iterations": 30, "tolerance": 1e-11, "max_halvings": 10}
+//   }
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/model_registry.hpp"
+#include "gaitcycle/newton.hpp"
+#include "gaitcycle/simulation.hpp"
+
+namespace gaitcycle {
+
+struct Problem {
+  std::string source;  ///< file name, for messages
+  std::string description;
+  std::shared_ptr<const HybridModel> model;
+  Eigen::VectorXd params;  ///< ordered like model->info().parameters
+  std::optional<Eigen::VectorXd> guess_state;
+  std::optional<double> guess_period;
+  IntegratorOptions integrator;
+  NewtonOptions newton;
+};
+
+/// Parameter overrides (e.g. from `--set NAME=VALUE`), applied after the file's values.
+using ParameterOverrides = std::map<std::string, double>;
+
+Problem parse_problem(const std::string& json_text, const std::string& source,
+                      const ModelRegistry& registry, const ParameterOverrides& overrides = {});
+
+/// Reads and parses a problem file; a missing or unreadable file is InvalidInput too.
+Problem load_problem_file(const std::string& path, const ModelRegistry& registry,
+                          const ParameterOverrides& overrides = {});
+
+}  // namespace gaitcycle

@@ -1,0 +1,126 @@
+#pragma once
+// Event-accurate simulation of a hybrid walker, optionally carrying the variational
+// equations so that the step map P and its exact Jacobians come out of one integration.
+//
+// Integration: Boost.Odeint Dormand-Prince 5(4) with error control and dense output.
+// Events: after every accepted step the guard is checked for a sign change in the phase's
+// direction, and for a dip through zero and back inside the step (a minimum of the guard,
+// found with Brent's method on the dense output, when the guard's time derivative changes
+// sign across the step); the event time is refined with TOMS 748 on the dense output. A
+// zero at the very start of a phase (each step starts on the heel-strike guard) is the one
+// being left, not an event; zeros the model does not admit (mid-stance scuff) are skipped.
+//
+// Sensitivities: at an event at time tau with pre-event state x-,
+//   dtau/dx0 = -(g_x Phi) / (g_x f),   dx-/dx0 = (I - f g_x / (g_x f)) Phi,
+//   dx+/dx0 = Delta_x dx-/dx0,
+// i.e. the saltation of the flow onto the guard followed by the reset; phases compose.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gaitcycle/hybrid_model.hpp"
+
+namespace gaitcycle {
+
+/// Integrator settings. Defaults are the documented tolerances of the project.
+struct IntegratorOptions {
+  double abs_tol = 1e-10;        ///< odeint absolute error tolerance
+  double rel_tol = 1e-10;        ///< odeint relative error tolerance
+  double max_phase_time = 30.0;  ///< a phase longer than this without an event is a fall
+  double initial_dt = 1e-3;      ///< first trial step of each phase
+  double max_dt = 0.0;           ///< upper bound on the step (0: none)
+  double output_dt = 0.0;        ///< recorder sampling on the dense output (0: accepted steps)
+  /// Throws InvalidInput naming the offending field.
+  void validate() const;
+};
+
+enum class Sensitivity {
+  kNone,                ///< states only
+  kState,               ///< and d/dx0
+  kStateAndParameters,  ///< and d/dp
+};
+
+enum class StepStatus {
+  kCompleted,          ///< every phase ended in an admitted event
+  kFellForward,        ///< the model's fall check fired (forward)
+  kFellBackward,       ///< the model's fall check fired (backward)
+  kNoEvent,            ///< no event within IntegratorOptions::max_phase_time
+  kNonFinite,          ///< the state became NaN or infinite
+  kIntegrationFailed,  ///< the integrator could not meet its tolerance
+};
+
+/// Short identifier, e.g. "fell_forward".
+const char* to_string(StepStatus status);
+
+/// One event: the phase it ended, its absolute time, the states around the reset.
+struct Event {
+  int step = 0;
+  int phase = 0;
+  double time = 0.0;
+  Eigen::VectorXd x_minus;
+  Eigen::VectorXd x_plus;
+};
+
+/// One point of a recorded trajectory.
+struct TrajectorySample {
+  double time;
+  int step;
+  int phase;
+  const double* x;  ///< n values, valid during the callback only
+};
+using TrajectoryRecorder = std::function<void(const TrajectorySample&)>;
+
+/// The outcome of one step (all phases) from x0.
+struct StepResult {
+  StepStatus status = StepStatus::kIntegrationFailed;
+  std::string message;       ///< what happened, with phase and time for failures
+  int phase_reached = 0;     ///< phase in which the step ended or failed
+  double failure_time = 0.0; ///< time since the step's start at which it failed
+  Eigen::VectorXd x_end;     ///< after the last reset: P(x0); state at failure otherwise
+  double period = 0.0;       ///< sum of the phase durations
+  std::vector<double> phase_durations;
+  std::vector<Event> events;
+  // Exact sensitivities (filled when requested and the step completed):
+  Eigen::MatrixXd dP_dx;     ///< n x n: Jacobian of the step map
+  Eigen::RowVectorXd dT_dx;  ///< 1 x n: of the period
+  Eigen::MatrixXd dP_dp;     ///< n x m (kStateAndParameters)
+  Eigen::RowVectorXd dT_dp;  ///< 1 x m (kStateAndParameters)
+  /// Smallest |g_x f| over the step's events: near 0 the crossing is grazing and the
+  /// Jacobians are ill-conditioned.
+  double min_guard_speed = 0.0;
+  bool completed() const { return status == StepStatus::kCompleted; }
+};
+
+/// Simulates one step (every phase, from phase 0) from x0 with parameters p.
+/// `time` and `step` only label the events and recorded samples.
+StepResult simulate_step(const HybridModel& model, const Eigen::VectorXd& x0,
+                         const Eigen::VectorXd& p, const IntegratorOptions& options,
+                         Sensitivity sensitivity = Sensitivity::kNone,
+                         const TrajectoryRecorder* recorder = nullptr, double time = 0.0,
+                         int step = 0);
+
+/// The outcome of a walk of several steps.
+struct WalkResult {
+  StepStatus status = StepStatus::kCompleted;  ///< of the last step attempted
+  std::string message;
+  int steps_completed = 0;
+  double time = 0.0;         ///< time at the end (or at the failure)
+  Eigen::VectorXd x_end;
+  std::vector<Event> events;
+  std::vector<double> step_periods;
+  bool completed() const { return status == StepStatus::kCompleted; }
+};
+
+/// Simulates up to `steps` consecutive steps, stopping at the first failure (a fall).
+WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
+                         const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
+                         const TrajectoryRecorder* recorder = nullptr);
+
+/// Checks that x has the model's state size and finite entries, and p the parameter size;
+/// throws InvalidInput naming `what` otherwise.
+void check_dimensions(const HybridModel& model, const Eigen::VectorXd& x,
+                      const Eigen::VectorXd& p, const std::string& what);
+
+}  // namespace gaitcycle

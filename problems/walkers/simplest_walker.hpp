@@ -1,0 +1,69 @@
+#pragma once
+// `simplest`: Garcia, Chatterjee, Ruina and Coleman's simplest walking model (1998): point
+// hip mass, infinitesimal point masses at the feet (the limit beta -> 0, a = 0 of the
+// compass). Written directly from Garcia et al.'s equations, independently of
+// biped_dynamics.hpp, so that the compass limit is a real cross-check:
+//   theta'' = sin(theta - gamma)
+//   theta'' - phi'' + theta'^2 sin(phi) - cos(theta - gamma) sin(phi) = 0
+// Heel strike at phi - 2 theta = 0 (here written 2 theta - phi, decreasing to zero), with
+//   theta+ = -theta-, phi+ = -2 theta-, theta'+ = cos(2 theta-) theta'-,
+//   phi'+ = cos(2 theta-) (1 - cos(2 theta-)) theta'-.
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "compass_walker.hpp"
+
+namespace gaitcycle::walkers {
+
+struct SimplestWalker {
+  static constexpr int kStateDim = 4;
+  static constexpr int kParamDim = 1;
+  template <class T>
+  using State = Eigen::Matrix<T, kStateDim, 1>;
+  template <class T>
+  using Params = Eigen::Matrix<T, kParamDim, 1>;
+
+  static ModelInfo info() {
+    ModelInfo info;
+    info.name = "simplest";
+    info.description = "Garcia et al.'s simplest walking model (massless legs, point feet)";
+    info.state_names = biped_state_names();
+    info.phase_names = {"swing"};
+    info.parameters = {slope_parameter(0.009)};
+    return info;
+  }
+
+  template <class T>
+  static State<T> flow(int, const State<T>& x, const Params<T>& p) {
+    using std::cos;
+    using std::sin;
+    const T& theta = x[0];
+    const T& phi = x[1];
+    const T theta_dd = sin(theta - p[0]);
+    State<T> dx;
+    dx << x[2], x[3], theta_dd, theta_dd + x[2] * x[2] * sin(phi) - cos(theta - p[0]) * sin(phi);
+    return dx;
+  }
+  template <class T>
+  static T guard(int, const State<T>& x, const Params<T>&) {
+    return 2.0 * x[0] - x[1];
+  }
+  static GuardDirection guard_direction(int) { return GuardDirection::kDecreasing; }
+  static bool event_admissible(int, const State<double>& x, const Params<double>&) {
+    return x[1] < 0.0;
+  }
+  template <class T>
+  static State<T> reset(int, const State<T>& x, const Params<T>&) {
+    using std::cos;
+    const T c = cos(2.0 * x[0]);
+    State<T> xp;
+    xp << -x[0], -2.0 * x[0], c * x[2], c * (1.0 - c) * x[2];
+    return xp;
+  }
+  static FallKind check_fall(int, const State<double>& x, const Params<double>&) {
+    return stance_leg_fall(x[0]);
+  }
+};
+
+}  // namespace gaitcycle::walkers

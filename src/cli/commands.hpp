@@ -1,0 +1,30 @@
+#pragma once
+// The gaitcycle subcommands. Each returns the process exit code; InvalidInput propagates
+// to main, which prints it as one line.
+
+#include <string>
+#include <vector>
+
+namespace gaitcycle::cli {
+
+struct FindArgs {
+  std::string problem;
+  std::vector<std::string> sets;
+  std::string state;
+  bool json = false;
+};
+int run_find(const FindArgs& args);
+
+struct SimulateArgs {
+  std::string problem;
+  std::vector<std::string> sets;
+  std::string state;
+  int steps = 10;
+  std::string out;
+  bool json = false;
+};
+int run_simulate(const SimulateArgs& args);
+
+int run_models(bool json);
+
+}  // namespace gaitcycle::cli

@@ -1,0 +1,62 @@
+// gaitcycle: find, simulate and list the periodic gaits of passive walkers.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "gaitcycle/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaitcycle::cli;
+  CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
+  app.require_subcommand(1);
+
+  FindArgs find;
+  auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess (Newton)");
+  find_cmd->add_option("problem", find.problem, "problem file (JSON)")->required();
+  find_cmd->add_option("--set", find.sets, "override a parameter: NAME=VALUE (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  find_cmd->add_option("--state", find.state, "initial guess x1,x2,... (overrides guess.state)");
+  find_cmd->add_flag("--json", find.json, "print one JSON object");
+
+  SimulateArgs sim;
+  auto* sim_cmd = app.add_subcommand("simulate", "simulate steps from a state, with events");
+  sim_cmd->add_option("problem", sim.problem, "problem file (JSON)")->required();
+  sim_cmd->add_option("--steps", sim.steps, "number of steps (default 10)");
+  sim_cmd->add_option("--state", sim.state, "initial state x1,x2,... (default guess.state)");
+  sim_cmd->add_option("--out", sim.out, "write the trajectory as CSV: time,step,phase,state");
+  sim_cmd->add_option("--set", sim.sets, "override a parameter: NAME=VALUE (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sim_cmd->add_flag("--json", sim.json, "print the summary as one JSON object");
+
+  bool models_json = false;
+  auto* models_cmd = app.add_subcommand("models", "list the walker models and their parameters");
+  models_cmd->add_flag("--json", models_json, "print JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "gaitcycle: error: " << e.what() << " (see gaitcycle --help)\n";
+    return kExitInvalidInput;
+  }
+
+  try {
+    if (*find_cmd) return run_find(find);
+    if (*sim_cmd) return run_simulate(sim);
+    if (*models_cmd) return run_models(models_json);
+  } catch (const gaitcycle::InvalidInput& e) {
+    std::cerr << "gaitcycle: error: " << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const std::exception& e) {
+    std::cerr << "gaitcycle: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitInvalidInput;
+}

@@ -1,0 +1,154 @@
+#include "report.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "format.hpp"
+
+namespace gaitcycle::cli {
+namespace {
+
+std::string fixed(double v, int digits = 12) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "% .*f", digits, v);
+  return buffer;
+}
+
+std::string sci(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.2e", v);
+  return buffer;
+}
+
+std::string complex_text(const std::complex<double>& z) {
+  char buffer[96];
+  if (z.imag() == 0.0)
+    std::snprintf(buffer, sizeof buffer, "% .10f", z.real());
+  else
+    std::snprintf(buffer, sizeof buffer, "% .10f %c %.10fi", z.real(), z.imag() < 0 ? '-' : '+',
+                  std::abs(z.imag()));
+  return buffer;
+}
+
+nlohmann::ordered_json vector_json(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+std::string params_text(const Problem& problem) {
+  const auto& specs = problem.model->info().parameters;
+  std::string text;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    text += (i ? ", " : "") + specs[i].name + " = " + format_number(problem.params[i]);
+  return text;
+}
+
+void print_state(std::ostream& out, const Problem& problem, const Eigen::VectorXd& x) {
+  const auto& names = problem.model->info().state_names;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    out << "  " << names[i] << std::string(14 - std::min<std::size_t>(13, names[i].size()), ' ')
+        << fixed(x[i]) << "\n";
+  }
+}
+
+}  // namespace
+
+nlohmann::ordered_json params_json(const Problem& problem) {
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  const auto& specs = problem.model->info().parameters;
+  for (std::size_t i = 0; i < specs.size(); ++i) params[specs[i].name] = problem.params[i];
+  return params;
+}
+
+nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values) {
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    pairs.push_back({values[i].real(), values[i].imag()});
+  return pairs;
+}
+
+nlohmann::ordered_json gait_json(const Problem& problem, const FixedPointResult& fp,
+                         const Stability& stability) {
+  const ModelInfo& info = problem.model->info();
+  return {
+      {"model", info.name},
+      {"params", params_json(problem)},
+      {"state_names", info.state_names},
+      {"fixed_point", vector_json(fp.x)},
+      {"period", fp.period},
+      {"eigenvalues", complex_pairs_json(stability.multipliers)},
+      {"section_eigenvalues", complex_pairs_json(stability.section_multipliers)},
+      {"max_abs_eigenvalue", stability.max_abs_multiplier},
+      {"stable", stability.stable},
+      {"residual", fp.residual},
+      {"solver",
+       {{"name", "newton"},
+        {"status", to_string(fp.status)},
+        {"iterations", fp.iterations},
+        {"seconds", fp.seconds}}},
+      {"integrator",
+       {{"abs_tol", problem.integrator.abs_tol}, {"rel_tol", problem.integrator.rel_tol}}},
+  };
+}
+
+void print_gait(std::ostream& out, const Problem& problem, const FixedPointResult& fp,
+                const Stability& stability) {
+  out << problem.model->info().name << " (" << params_text(problem) << ")\n";
+  out << (stability.stable ? "stable" : "unstable") << " period-one gait, period "
+      << fixed(fp.period, 10) << "\n";
+  out << "fixed point (just after heel strike):\n";
+  print_state(out, problem, fp.x);
+  out << "multipliers of the step map (by modulus):\n";
+  for (Eigen::Index i = 0; i < stability.multipliers.size(); ++i)
+    out << "  " << complex_text(stability.multipliers[i]) << "   |.| = "
+        << fixed(std::abs(stability.multipliers[i]), 6) << "\n";
+  out << "max |multiplier| on the section: " << fixed(stability.max_abs_multiplier, 6) << "\n";
+  out << "newton: " << fp.iterations << " iterations, max |P(x) - x| = " << sci(fp.residual)
+      << ", " << fixed(fp.seconds * 1e3, 2) << " ms\n";
+}
+
+nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk) {
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const Event& e : walk.events)
+    events.push_back({{"step", e.step},
+                      {"phase", e.phase},
+                      {"time", e.time},
+                      {"x_minus", vector_json(e.x_minus)},
+                      {"x_plus", vector_json(e.x_plus)}});
+  nlohmann::ordered_json j = {
+      {"model", problem.model->info().name},
+      {"params", params_json(problem)},
+      {"state_names", problem.model->info().state_names},
+      {"initial_state", vector_json(x0)},
+      {"status", to_string(walk.status)},
+      {"message", walk.message},
+      {"steps_completed", walk.steps_completed},
+      {"time", walk.time},
+      {"final_state", vector_json(walk.x_end)},
+      {"step_periods", walk.step_periods},
+      {"events", events},
+  };
+  return j;
+}
+
+void print_walk(std::ostream& out, const Problem& problem, const Eigen::VectorXd& x0,
+                const WalkResult& walk) {
+  out << problem.model->info().name << " (" << params_text(problem) << ")\n";
+  out << "initial state:\n";
+  print_state(out, problem, x0);
+  out << "events (time, pre-impact state -> post-impact state):\n";
+  for (const Event& e : walk.events) {
+    out << "  step " << e.step << " phase " << e.phase << "  t = " << fixed(e.time, 8) << "\n   ";
+    for (Eigen::Index i = 0; i < e.x_minus.size(); ++i) out << fixed(e.x_minus[i], 8);
+    out << "\n-> ";
+    for (Eigen::Index i = 0; i < e.x_plus.size(); ++i) out << fixed(e.x_plus[i], 8);
+    out << "\n";
+  }
+  if (walk.completed())
+    out << "walked " << walk.steps_completed << " steps in " << fixed(walk.time, 8)
+        << " time units\n";
+  else
+    out << "FALL after " << walk.steps_completed << " complete steps: " << walk.message
+        << " (" << to_string(walk.status) << ")\n";
+}
+
+}  // namespace gaitcycle::cli

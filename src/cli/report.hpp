@@ -1,0 +1,26 @@
+#pragma once
+// Output of the CLI: the human summary and the --json object of a gait and of a walk.
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "gaitcycle/newton.hpp"
+#include "gaitcycle/problem.hpp"
+#include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stability.hpp"
+
+namespace gaitcycle::cli {
+
+nlohmann::ordered_json params_json(const Problem& problem);
+nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values);
+
+nlohmann::ordered_json gait_json(const Problem& problem, const FixedPointResult& fp,
+                         const Stability& stability);
+void print_gait(std::ostream& out, const Problem& problem, const FixedPointResult& fp,
+                const Stability& stability);
+
+nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk);
+void print_walk(std::ostream& out, const Problem& problem, const Eigen::VectorXd& x0,
+                const WalkResult& walk);
+
+}  // namespace gaitcycle::cli

@@ -1,0 +1,182 @@
+#include "gaitcycle/problem.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "format.hpp"
+#include "gaitcycle/errors.hpp"
+
+namespace gaitcycle {
+namespace {
+
+using nlohmann::json;
+
+// Reads fields of one JSON object, naming each as "source: path.field" in errors.
+class Fields {
+ public:
+  Fields(const json& object, std::string path, const std::string& source)
+      : object_(object), path_(std::move(path)), source_(source) {
+    if (!object_.is_object()) fail(path_, "must be a JSON object");
+  }
+
+  /// Rejects keys outside `known` (catches typos such as "tolerence").
+  void only(std::initializer_list<const char*> known) const {
+    for (const auto& item : object_.items()) {
+      bool ok = false;
+      std::string list;
+      for (const char* k : known) {
+        ok = ok || item.key() == k;
+        list += (list.empty() ? "" : ", ") + std::string(k);
+      }
+      if (!ok) fail(name(item.key()), "is not a known field (accepted: " + list + ")");
+    }
+  }
+
+  bool has(const char* key) const { return object_.contains(key); }
+
+  double number(const char* key, double fallback) const {
+    if (!has(key)) return fallback;
+    return finite(object_.at(key), name(key));
+  }
+  int integer(const char* key, int fallback) const {
+    if (!has(key)) return fallback;
+    const json& v = object_.at(key);
+    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+        v.get<long long>() > std::numeric_limits<int>::max())
+      fail(name(key), "= " + v.dump() + ": must be an integer");
+    return static_cast<int>(v.get<long long>());
+  }
+  std::string text(const char* key) const {
+    const json& v = object_.at(key);
+    if (!v.is_string()) fail(name(key), "= " + v.dump() + ": must be a string");
+    return v.get<std::string>();
+  }
+  Fields child(const char* key) const { return Fields(object_.at(key), name(key), source_); }
+  const json& raw(const char* key) const { return object_.at(key); }
+
+  double finite(const json& v, const std::string& field) const {
+    if (!v.is_number()) fail(field, "= " + v.dump() + ": must be a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(field, "= " + v.dump() + ": must be finite");
+    return d;
+  }
+  std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw InvalidInput(source_ + ": '" + field + "' " + what);
+  }
+  const json& object() const { return object_; }
+
+ private:
+  const json& object_;
+  std::string path_;
+  const std::string& source_;
+};
+
+// Re-throws an option struct's own validation error with the file name in front.
+template <class Options>
+void validate_in_file(const Options& options, const std::string& source) {
+  try {
+    options.validate();
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(source + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+Problem parse_problem(const std::string& json_text, const std::string& source,
+                      const ModelRegistry& registry, const ParameterOverrides& overrides) {
+  json doc;
+  try {
+    doc = json::parse(json_text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for e.g. 1e999
+    throw InvalidInput(source + ": malformed JSON: " + e.what());
+  }
+  const Fields top(doc, "", source);
+  top.only({"description", "model", "params", "guess", "integrator", "newton"});
+  if (!top.has("model")) top.fail("model", "is missing (accepted: a registered model name)");
+
+  Problem problem;
+  problem.source = source;
+  if (top.has("description")) problem.description = top.text("description");
+  try {
+    problem.model = registry.create(top.text("model"));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(source + ": 'model': " + e.what());
+  }
+  const ModelInfo& info = problem.model->info();
+
+  // Parameters: defaults, then the file, then overrides; each validated.
+  ParameterOverrides given;
+  if (top.has("params")) {
+    const Fields params = top.child("params");
+    for (const auto& item : params.object().items())
+      given[item.key()] = params.finite(item.value(), params.name(item.key()));
+  }
+  try {
+    for (const auto& [name, value] : overrides) given[name] = value;
+    problem.params = make_parameter_vector(info.parameters, given, info.name);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(source + ": " + e.what());
+  }
+
+  if (top.has("guess")) {
+    const Fields guess = top.child("guess");
+    guess.only({"state", "period"});
+    if (guess.has("state")) {
+      const json& state = guess.raw("state");
+      if (!state.is_array() || static_cast<int>(state.size()) != info.state_dim())
+        guess.fail(guess.name("state"), "= " + state.dump() + ": must be an array of " +
+                                std::to_string(info.state_dim()) + " numbers");
+      Eigen::VectorXd x(info.state_dim());
+      for (int i = 0; i < info.state_dim(); ++i)
+        x[i] = guess.finite(state[i], guess.name("state") + "[" + std::to_string(i) + "]");
+      problem.guess_state = x;
+    }
+    if (guess.has("period")) {
+      const double T = guess.number("period", 0.0);
+      if (!(T > 0.0)) guess.fail(guess.name("period"), "= " + format_number(T) + ": must be > 0");
+      problem.guess_period = T;
+    }
+  }
+
+  if (top.has("integrator")) {
+    const Fields f = top.child("integrator");
+    f.only({"abs_tol", "rel_tol", "max_phase_time", "initial_dt", "max_dt", "output_dt"});
+    IntegratorOptions& o = problem.integrator;
+    o.abs_tol = f.number("abs_tol", o.abs_tol);
+    o.rel_tol = f.number("rel_tol", o.rel_tol);
+    o.max_phase_time = f.number("max_phase_time", o.max_phase_time);
+    o.initial_dt = f.number("initial_dt", o.initial_dt);
+    o.max_dt = f.number("max_dt", o.max_dt);
+    o.output_dt = f.number("output_dt", o.output_dt);
+  }
+  validate_in_file(problem.integrator, source);
+
+  if (top.has("newton")) {
+    const Fields f = top.child("newton");
+    f.only({"max_iterations", "tolerance", "max_halvings"});
+    NewtonOptions& o = problem.newton;
+    o.max_iterations = f.integer("max_iterations", o.max_iterations);
+    o.tolerance = f.number("tolerance", o.tolerance);
+    o.max_halvings = f.integer("max_halvings", o.max_halvings);
+  }
+  validate_in_file(problem.newton, source);
+  return problem;
+}
+
+Problem load_problem_file(const std::string& path, const ModelRegistry& registry,
+                          const ParameterOverrides& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InvalidInput(path + ": cannot open problem file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InvalidInput(path + ": cannot read problem file");
+  return parse_problem(text.str(), path, registry, overrides);
+}
+
+}  // namespace gaitcycle

@@ -1,0 +1,172 @@
+#include "gaitcycle/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "format.hpp"
+#include "gaitcycle/errors.hpp"
+#include "phase_integrator.hpp"
+
+namespace gaitcycle {
+
+void IntegratorOptions::validate() const {
+  auto positive = [](const char* field, double v) {
+    if (!(std::isfinite(v) && v > 0.0))
+      throw InvalidInput(std::string("integrator option '") + field + "' = " + format_number(v) +
+                         ": must be a finite number > 0");
+  };
+  auto non_negative = [](const char* field, double v) {
+    if (!(std::isfinite(v) && v >= 0.0))
+      throw InvalidInput(std::string("integrator option '") + field + "' = " + format_number(v) +
+                         ": must be a finite number >= 0");
+  };
+  positive("abs_tol", abs_tol);
+  positive("rel_tol", rel_tol);
+  positive("max_phase_time", max_phase_time);
+  positive("initial_dt", initial_dt);
+  non_negative("max_dt", max_dt);
+  non_negative("output_dt", output_dt);
+}
+
+const char* to_string(StepStatus status) {
+  switch (status) {
+    case StepStatus::kCompleted: return "completed";
+    case StepStatus::kFellForward: return "fell_forward";
+    case StepStatus::kFellBackward: return "fell_backward";
+    case StepStatus::kNoEvent: return "no_event";
+    case StepStatus::kNonFinite: return "non_finite";
+    case StepStatus::kIntegrationFailed: return "integration_failed";
+  }
+  return "unknown";
+}
+
+void check_dimensions(const HybridModel& model, const Eigen::VectorXd& x,
+                      const Eigen::VectorXd& p, const std::string& what) {
+  const ModelInfo& info = model.info();
+  if (x.size() != info.state_dim())
+    throw InvalidInput(what + " has " + std::to_string(x.size()) + " components; model '" +
+                       info.name + "' has state size " + std::to_string(info.state_dim()));
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw InvalidInput(what + " component " + std::to_string(i) + " (" + info.state_names[i] +
+                         ") = " + format_number(x[i]) + ": must be finite");
+  if (p.size() != info.parameter_count())
+    throw InvalidInput("parameter vector has " + std::to_string(p.size()) + " entries; model '" +
+                       info.name + "' has " + std::to_string(info.parameter_count()));
+}
+
+StepResult simulate_step(const HybridModel& model, const Eigen::VectorXd& x0,
+                         const Eigen::VectorXd& p, const IntegratorOptions& options,
+                         Sensitivity sensitivity, const TrajectoryRecorder* recorder, double time,
+                         int step) {
+  check_dimensions(model, x0, p, "initial state");
+  options.validate();
+  const ModelInfo& info = model.info();
+  const int n = info.state_dim();
+  const int m = info.parameter_count();
+  const bool with_x = sensitivity != Sensitivity::kNone;
+  const bool with_p = sensitivity == Sensitivity::kStateAndParameters;
+
+  StepResult result;
+  Eigen::VectorXd x = x0;
+  // Running derivatives of the current phase's start state (and of the elapsed time).
+  Eigen::MatrixXd D = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, m);
+  Eigen::RowVectorXd dT = Eigen::RowVectorXd::Zero(n);
+  Eigen::RowVectorXd dTp = Eigen::RowVectorXd::Zero(m);
+  result.min_guard_speed = std::numeric_limits<double>::infinity();
+
+  Eigen::VectorXd f(n), xplus(n);
+  Eigen::RowVectorXd gx(n), gp(m);
+  Eigen::MatrixXd Rx(n, n), Rp(n, m);
+  double elapsed = 0.0;
+  for (int k = 0; k < info.phase_count(); ++k) {
+    detail::PhaseRequest request;
+    request.phase = k;
+    request.sensitivity = sensitivity;
+    request.recorder = recorder;
+    request.time_offset = time + elapsed;
+    request.step = step;
+    detail::PhaseRun run = detail::integrate_phase(model, x, p, request, options);
+    result.phase_reached = k;
+    if (run.status != StepStatus::kCompleted) {
+      result.status = run.status;
+      result.message = "step " + std::to_string(step) + ": " + run.message;
+      result.failure_time = elapsed + run.duration;
+      result.x_end = run.x;
+      result.period = elapsed + run.duration;
+      return result;
+    }
+    const Eigen::VectorXd& xm = run.x;
+    model.reset(k, xm.data(), p.data(), xplus.data(), with_x ? Rx.data() : nullptr,
+                with_p ? Rp.data() : nullptr);
+    if (with_x) {
+      model.flow(k, xm.data(), p.data(), f.data(), nullptr, nullptr);
+      model.guard(k, xm.data(), p.data(), gx.data(), with_p ? gp.data() : nullptr);
+      const double speed = gx.dot(f);
+      result.min_guard_speed = std::min(result.min_guard_speed, std::abs(speed));
+      // Event-time sensitivity and the saltation of the flow onto the guard.
+      const Eigen::RowVectorXd dtau_dx = -(gx * run.Phi) / speed;
+      const Eigen::MatrixXd dxm_dx = run.Phi + f * dtau_dx;
+      dT += dtau_dx * D;
+      if (with_p) {
+        Eigen::MatrixXd dxm_dp = run.Phi * S + run.Phip;
+        const Eigen::RowVectorXd dtau_dp = -(gx * dxm_dp + gp) / speed;
+        dxm_dp += f * dtau_dp;
+        dTp += dtau_dp;
+        S = Rx * dxm_dp + Rp;
+      }
+      D = Rx * dxm_dx * D;
+    }
+    result.events.push_back({step, k, time + elapsed + run.duration, xm, xplus});
+    result.phase_durations.push_back(run.duration);
+    elapsed += run.duration;
+    x = xplus;
+    if (!x.allFinite()) {
+      result.status = StepStatus::kNonFinite;
+      result.message = "step " + std::to_string(step) + ": reset of phase " + std::to_string(k) +
+                       " gave a non-finite state";
+      result.failure_time = elapsed;
+      result.x_end = x;
+      result.period = elapsed;
+      return result;
+    }
+  }
+  result.status = StepStatus::kCompleted;
+  result.message = "completed";
+  result.x_end = x;
+  result.period = elapsed;
+  if (with_x) {
+    result.dP_dx = D;
+    result.dT_dx = dT;
+  }
+  if (with_p) {
+    result.dP_dp = S;
+    result.dT_dp = dTp;
+  }
+  return result;
+}
+
+WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
+                         const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
+                         const TrajectoryRecorder* recorder) {
+  if (steps < 1) throw InvalidInput("steps = " + std::to_string(steps) + ": must be >= 1");
+  WalkResult walk;
+  walk.x_end = x0;
+  for (int s = 0; s < steps; ++s) {
+    StepResult step = simulate_step(model, walk.x_end, p, options, Sensitivity::kNone, recorder,
+                                    walk.time, s);
+    walk.events.insert(walk.events.end(), step.events.begin(), step.events.end());
+    walk.x_end = step.x_end;
+    walk.time += step.period;
+    walk.status = step.status;
+    walk.message = step.message;
+    if (!step.completed()) return walk;
+    walk.step_periods.push_back(step.period);
+    ++walk.steps_completed;
+  }
+  walk.message = "completed " + std::to_string(steps) + " steps";
+  return walk;
+}
+
+}  // namespace gaitcycle

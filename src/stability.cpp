@@ -1,0 +1,43 @@
+#include "gaitcycle/stability.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Householder>
+#include <Eigen/QR>
+#include <algorithm>
+#include <vector>
+
+namespace gaitcycle {
+
+Eigen::VectorXcd sort_by_modulus(const Eigen::VectorXcd& values) {
+  std::vector<std::complex<double>> v(values.data(), values.data() + values.size());
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+    if (std::abs(a) != std::abs(b)) return std::abs(a) > std::abs(b);
+    if (a.real() != b.real()) return a.real() > b.real();
+    return a.imag() > b.imag();
+  });
+  return Eigen::Map<Eigen::VectorXcd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+Stability analyze_stability(const Eigen::MatrixXd& dP_dx, const Eigen::VectorXd& flow) {
+  const Eigen::Index n = dP_dx.rows();
+  Stability s;
+  s.multipliers = sort_by_modulus(Eigen::EigenSolver<Eigen::MatrixXd>(dP_dx, false).eigenvalues());
+  // Householder QR of f gives an orthonormal basis whose first vector is f / |f|.
+  const Eigen::MatrixXd basis = Eigen::HouseholderQR<Eigen::MatrixXd>(flow).householderQ();
+  const Eigen::MatrixXd Q = basis.rightCols(n - 1);
+  s.section_jacobian = Q.transpose() * dP_dx * Q;
+  s.section_multipliers =
+      sort_by_modulus(Eigen::EigenSolver<Eigen::MatrixXd>(s.section_jacobian, false).eigenvalues());
+  s.max_abs_multiplier = n > 1 ? std::abs(s.section_multipliers[0]) : 0.0;
+  s.stable = s.max_abs_multiplier < 1.0;
+  return s;
+}
+
+Stability analyze_stability(const HybridModel& model, const Eigen::VectorXd& x,
+                            const Eigen::VectorXd& p, const Eigen::MatrixXd& dP_dx) {
+  Eigen::VectorXd f(x.size());
+  model.flow(0, x.data(), p.data(), f.data(), nullptr, nullptr);
+  return analyze_stability(dP_dx, f);
+}
+
+}  // namespace gaitcycle

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(gaitcycle_tests
+  test_model_jacobians.cpp
+  test_walker_physics.cpp
+  test_simulation_events.cpp
+  test_step_map.cpp
+  test_fixed_points.cpp
+  test_problem_file.cpp
+  test_cli.cpp
+)
+target_include_directories(gaitcycle_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(gaitcycle_tests PRIVATE gaitcycle gaitcycle_walkers GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(gaitcycle_tests PRIVATE
+  GAITCYCLE_CLI="$<TARGET_FILE:gaitcycle_cli>"
+  GAITCYCLE_PROBLEMS="${PROJECT_SOURCE_DIR}/problems")
+add_dependencies(gaitcycle_tests gaitcycle_cli)
+gtest_discover_tests(gaitcycle_tests DISCOVERY_TIMEOUT 60)

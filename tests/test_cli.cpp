@@ -1,0 +1,147 @@
+// The gaitcycle executable end to end: results on the shipped problems, and one clear
+// error line with a non-zero exit for every kind of bad input.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+namespace gaitcycle::testing {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Unique per test and process: ctest runs the tests in parallel processes.
+std::string temp_path(const std::string& name) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return ::testing::TempDir() + "gaitcycle_" + test->name() + "_" + std::to_string(getpid()) +
+         "_" + name;
+}
+
+CliRun run(const std::string& args) {
+  const std::string out = temp_path("stdout"), err = temp_path("stderr");
+  const std::string cmd = std::string(GAITCYCLE_CLI) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string problem(const std::string& name) { return std::string(GAITCYCLE_PROBLEMS) + "/" + name; }
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, FindSimplestJson) {
+  const CliRun r = run("find " + problem("simplest.json") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["model"], "simplest");
+  EXPECT_EQ(j["params"]["gamma"], 0.009);
+  EXPECT_NEAR(j["fixed_point"][0].get<double>(), 0.20031090049483, 1e-8);
+  EXPECT_NEAR(j["fixed_point"][2].get<double>(), -0.19983247291764, 1e-8);
+  EXPECT_EQ(j["eigenvalues"].size(), 4u);
+  EXPECT_NEAR(j["eigenvalues"][0][0].get<double>(), -0.19, 0.005);
+  EXPECT_NEAR(std::abs(j["eigenvalues"][0][1].get<double>()), 0.55, 0.01);
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_LT(j["max_abs_eigenvalue"].get<double>(), 1.0);
+  EXPECT_LT(j["residual"].get<double>(), 1e-10);
+  EXPECT_EQ(j["solver"]["name"], "newton");
+  EXPECT_EQ(j["solver"]["status"], "converged");
+  EXPECT_GT(j["period"].get<double>(), 3.8);
+}
+
+TEST(Cli, FindCompassHumanAndSetOverride) {
+  CliRun r = run("find " + problem("compass_goswami.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("stable period-one gait"), std::string::npos) << r.out;
+  // --set moves the gait: a smaller slope gives a slower, shorter step.
+  r = run("find " + problem("compass_goswami.json") + " --set gamma=0.05 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["params"]["gamma"], 0.05);
+}
+
+TEST(Cli, SimulateWritesCsvAndEvents) {
+  const std::string csv = temp_path("walk.csv");
+  std::remove(csv.c_str());
+  const CliRun r = run("simulate " + problem("simplest.json") + " --steps 3 --out " + csv + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["steps_completed"], 3);
+  EXPECT_EQ(j["events"].size(), 3u);
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.rfind("time,step,phase,theta_st,phi,theta_st_dot,phi_dot\n", 0), 0u);
+  EXPECT_GT(lines(text), 100);
+}
+
+TEST(Cli, SimulatedFallIsAResultNotAnError) {
+  const CliRun r = run("simulate " + problem("simplest.json") + " --state 0.2,0.4,-2,0 --steps 5");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("FALL after 0 complete steps: step 0: fell forward"), std::string::npos)
+      << r.out;
+}
+
+// One line on stderr naming the problem, nothing on stdout, the given exit code.
+void expect_error(const std::string& args, int code, const std::string& part) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
+  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(r.out, "") << args;
+}
+
+TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
+  const std::string bad = temp_path("bad.json");
+  std::ofstream(bad) << "{\"model\": \"simplest\", ";
+  const std::string unknown = temp_path("unknown.json");
+  std::ofstream(unknown) << R"({"model": "hexapod"})";
+  const std::string p = problem("simplest.json");
+  expect_error("find /no/such/file.json", 2, "/no/such/file.json: cannot open problem file");
+  expect_error("find " + bad, 2, "malformed JSON");
+  expect_error("find " + unknown, 2, "unknown model 'hexapod'");
+  expect_error("find " + p + " --set beta=1", 2, "unknown parameter 'beta'");
+  expect_error("find " + p + " --set gamma=nan", 2, "--set gamma: 'nan' is not a finite number");
+  expect_error("find " + p + " --set gamma=abc", 2, "'abc' is not a finite number");
+  expect_error("find " + p + " --set gamma=3", 2, "'gamma' of model 'simplest' = 3 is out of range");
+  expect_error("find " + p + " --set gamma", 2, "expected NAME=VALUE");
+  expect_error("find " + p + " --state 0.2,0.4", 2, "expected 4 comma-separated numbers");
+  expect_error("find " + p + " --frobnicate", 2, "frobnicate");
+  expect_error("find", 2, "problem");
+  expect_error("simulate " + p + " --steps 0", 2, "--steps 0: must be an integer >= 1");
+  expect_error("find " + p + " --state 0.2,0.4,-2,0", 1, "no gait");
+}
+
+TEST(Cli, FailedOutputLeavesNoFile) {
+  const CliRun r = run("simulate " + problem("simplest.json") + " --out /no/such/dir/walk.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--out '/no/such/dir/walk.csv': cannot write"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ModelsListsParameters) {
+  const CliRun r = run("models --json");
+  ASSERT_EQ(r.exit_code, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["name"], "compass");
+  EXPECT_EQ(j[0]["params"][1]["name"], "beta");
+}
+
+}  // namespace
+}  // namespace gaitcycle::testing

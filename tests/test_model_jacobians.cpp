@@ -1,0 +1,103 @@
+// Every model's AutoDiff Jacobians (flow, guard, reset; w.r.t. state and parameters)
+// against central differences, at a nominal state and at random states.
+
+#include <random>
+
+#include "test_support.hpp"
+
+namespace gaitcycle::testing {
+namespace {
+
+// Central differences of these smooth closed-form functions are accurate to ~eps^(2/3)
+// times the size of their third derivatives (O(1) to O(10) here): 1e-7 leaves margin.
+constexpr double kJacobianTol = 1e-7;
+
+class ModelJacobians : public ::testing::TestWithParam<ModelCase> {
+ protected:
+  // States to check: the nominal one and a few random perturbations of it.
+  std::vector<Eigen::VectorXd> states() const {
+    std::vector<Eigen::VectorXd> out{GetParam().x};
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> d(-0.2, 0.2);
+    for (int k = 0; k < 4; ++k) {
+      Eigen::VectorXd x = GetParam().x;
+      for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += d(rng);
+      out.push_back(x);
+    }
+    return out;
+  }
+};
+
+TEST_P(ModelJacobians, FlowMatchesFiniteDifferences) {
+  const auto& [label, model, x_nominal, p] = GetParam();
+  const int n = model->info().state_dim(), m = model->info().parameter_count();
+  for (int phase = 0; phase < model->info().phase_count(); ++phase) {
+    for (const Eigen::VectorXd& x : states()) {
+      Eigen::VectorXd f(n), f_plain(n);
+      Eigen::MatrixXd A(n, n), B(n, m);
+      model->flow(phase, x.data(), p.data(), f.data(), A.data(), B.data());
+      model->flow(phase, x.data(), p.data(), f_plain.data(), nullptr, nullptr);
+      EXPECT_TRUE(matrices_near(f, f_plain, 0.0)) << "values with and without derivatives";
+      auto of_x = [&](const Eigen::VectorXd& xx) {
+        Eigen::VectorXd out(n);
+        model->flow(phase, xx.data(), p.data(), out.data(), nullptr, nullptr);
+        return out;
+      };
+      auto of_p = [&](const Eigen::VectorXd& pp) {
+        Eigen::VectorXd out(n);
+        model->flow(phase, x.data(), pp.data(), out.data(), nullptr, nullptr);
+        return out;
+      };
+      EXPECT_TRUE(matrices_near(A, central_difference(of_x, x), kJacobianTol)) << label;
+      EXPECT_TRUE(matrices_near(B, central_difference(of_p, p), kJacobianTol)) << label;
+      // Only df/dx requested: the same numbers.
+      Eigen::MatrixXd A_only(n, n);
+      model->flow(phase, x.data(), p.data(), f.data(), A_only.data(), nullptr);
+      EXPECT_TRUE(matrices_near(A_only, A, 0.0));
+    }
+  }
+}
+
+TEST_P(ModelJacobians, GuardAndResetMatchFiniteDifferences) {
+  const auto& [label, model, x_nominal, p] = GetParam();
+  const int n = model->info().state_dim(), m = model->info().parameter_count();
+  for (int phase = 0; phase < model->info().phase_count(); ++phase) {
+    for (const Eigen::VectorXd& x : states()) {
+      Eigen::RowVectorXd gx(n), gp(m);
+      const double g = model->guard(phase, x.data(), p.data(), gx.data(), gp.data());
+      EXPECT_EQ(g, model->guard(phase, x.data(), p.data(), nullptr, nullptr));
+      auto guard_x = [&](const Eigen::VectorXd& xx) {
+        return vec({model->guard(phase, xx.data(), p.data(), nullptr, nullptr)});
+      };
+      auto guard_p = [&](const Eigen::VectorXd& pp) {
+        return vec({model->guard(phase, x.data(), pp.data(), nullptr, nullptr)});
+      };
+      EXPECT_TRUE(matrices_near(gx, central_difference(guard_x, x), kJacobianTol)) << label;
+      EXPECT_TRUE(matrices_near(gp, central_difference(guard_p, p), kJacobianTol)) << label;
+
+      Eigen::VectorXd r(n), r_plain(n);
+      Eigen::MatrixXd Rx(n, n), Rp(n, m);
+      model->reset(phase, x.data(), p.data(), r.data(), Rx.data(), Rp.data());
+      model->reset(phase, x.data(), p.data(), r_plain.data(), nullptr, nullptr);
+      EXPECT_TRUE(matrices_near(r, r_plain, 0.0));
+      auto reset_x = [&](const Eigen::VectorXd& xx) {
+        Eigen::VectorXd out(n);
+        model->reset(phase, xx.data(), p.data(), out.data(), nullptr, nullptr);
+        return out;
+      };
+      auto reset_p = [&](const Eigen::VectorXd& pp) {
+        Eigen::VectorXd out(n);
+        model->reset(phase, x.data(), pp.data(), out.data(), nullptr, nullptr);
+        return out;
+      };
+      EXPECT_TRUE(matrices_near(Rx, central_difference(reset_x, x), kJacobianTol)) << label;
+      EXPECT_TRUE(matrices_near(Rp, central_difference(reset_p, p), kJacobianTol)) << label;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, ModelJacobians, ::testing::ValuesIn(model_cases()),
+                         [](const auto& info) { return info.param.label; });
+
+}  // namespace
+}  // namespace gaitcycle::testing
