@@ -86,6 +86,18 @@ void validate_in_file(const Options& options, const std::string& source) {
   }
 }
 
+// An array of exactly n finite numbers.
+Eigen::VectorXd state_array(const Fields& fields, const char* key, int n) {
+  const json& state = fields.raw(key);
+  if (!state.is_array() || static_cast<int>(state.size()) != n)
+    fields.fail(fields.name(key),
+                "= " + state.dump() + ": must be an array of " + std::to_string(n) + " numbers");
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i)
+    x[i] = fields.finite(state[i], fields.name(key) + "[" + std::to_string(i) + "]");
+  return x;
+}
+
 }  // namespace
 
 Problem parse_problem(const std::string& json_text, const std::string& source,
@@ -97,7 +109,8 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
     throw InvalidInput(source + ": malformed JSON: " + e.what());
   }
   const Fields top(doc, "", source);
-  top.only({"description", "model", "params", "guess", "integrator", "newton"});
+  top.only({"description", "model", "params", "guess", "integrator", "newton", "shooting",
+            "ipopt"});
   if (!top.has("model")) top.fail("model", "is missing (accepted: a registered model name)");
 
   Problem problem;
@@ -127,16 +140,7 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
   if (top.has("guess")) {
     const Fields guess = top.child("guess");
     guess.only({"state", "period"});
-    if (guess.has("state")) {
-      const json& state = guess.raw("state");
-      if (!state.is_array() || static_cast<int>(state.size()) != info.state_dim())
-        guess.fail(guess.name("state"), "= " + state.dump() + ": must be an array of " +
-                                std::to_string(info.state_dim()) + " numbers");
-      Eigen::VectorXd x(info.state_dim());
-      for (int i = 0; i < info.state_dim(); ++i)
-        x[i] = guess.finite(state[i], guess.name("state") + "[" + std::to_string(i) + "]");
-      problem.guess_state = x;
-    }
+    if (guess.has("state")) problem.guess_state = state_array(guess, "state", info.state_dim());
     if (guess.has("period")) {
       const double T = guess.number("period", 0.0);
       if (!(T > 0.0)) guess.fail(guess.name("period"), "= " + format_number(T) + ": must be > 0");
@@ -166,6 +170,39 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
     o.max_halvings = f.integer("max_halvings", o.max_halvings);
   }
   validate_in_file(problem.newton, source);
+
+  if (top.has("shooting")) {
+    const Fields f = top.child("shooting");
+    f.only({"segments", "min_phase_duration", "max_phase_duration", "verify_tolerance",
+            "reference"});
+    ShootingOptions& o = problem.shooting;
+    o.segments = f.integer("segments", o.segments);
+    o.min_phase_duration = f.number("min_phase_duration", o.min_phase_duration);
+    o.max_phase_duration = f.number("max_phase_duration", o.max_phase_duration);
+    o.verify_tolerance = f.number("verify_tolerance", o.verify_tolerance);
+    if (f.has("reference")) {
+      const Fields r = f.child("reference");
+      r.only({"state", "period", "weight"});
+      if (r.has("state")) o.reference.state = state_array(r, "state", info.state_dim());
+      if (r.has("period")) o.reference.period = r.number("period", 0.0);
+      o.reference.weight = r.number("weight", o.reference.weight);
+    }
+  }
+  if (top.has("ipopt")) {
+    const Fields f = top.child("ipopt");
+    for (const auto& item : f.object().items()) {
+      const json& v = item.value();
+      if (v.is_number_integer())
+        problem.shooting.ipopt.emplace_back(item.key(), static_cast<int>(v.get<long long>()));
+      else if (v.is_number())
+        problem.shooting.ipopt.emplace_back(item.key(), f.finite(v, f.name(item.key())));
+      else if (v.is_string())
+        problem.shooting.ipopt.emplace_back(item.key(), v.get<std::string>());
+      else
+        f.fail(f.name(item.key()), "= " + v.dump() + ": must be an integer, number or string");
+    }
+  }
+  validate_in_file(problem.shooting, source);
   return problem;
 }
 

@@ -8,6 +8,7 @@ add_executable(gaitcycle_tests
   test_step_map.cpp
   test_fixed_points.cpp
   test_problem_file.cpp
+  test_shooting.cpp
   test_cli.cpp
 )
 target_include_directories(gaitcycle_tests PRIVATE

@@ -63,9 +63,36 @@ TEST(Cli, FindSimplestJson) {
   EXPECT_TRUE(j["stable"].get<bool>());
   EXPECT_LT(j["max_abs_eigenvalue"].get<double>(), 1.0);
   EXPECT_LT(j["residual"].get<double>(), 1e-10);
-  EXPECT_EQ(j["solver"]["name"], "newton");
+  EXPECT_EQ(j["solver"]["name"], "ipopt");
   EXPECT_EQ(j["solver"]["status"], "converged");
+  EXPECT_EQ(j["solver"]["ipopt_status"], "Solve_Succeeded");
+  EXPECT_EQ(j["solver"]["segments"], 4);
   EXPECT_GT(j["period"].get<double>(), 3.8);
+}
+
+TEST(Cli, NewtonAndIpoptAgree) {
+  const CliRun a = run("find " + problem("simplest.json") + " --solver newton --json");
+  const CliRun b = run("find " + problem("simplest.json") + " --solver ipopt --segments 16 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["solver"]["name"], "newton");
+  EXPECT_EQ(jb["solver"]["segments"], 16);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(ja["fixed_point"][i].get<double>(), jb["fixed_point"][i].get<double>(), 1e-9);
+}
+
+TEST(Cli, UnconvergedIpoptIsNoGait) {
+  const std::string file = temp_path("one_iteration.json");
+  std::ofstream(file) << R"({"model": "simplest", "guess": {"state": [0.24, 0.48, -0.24, -0.019],
+                             "period": 4.6}, "ipopt": {"max_iter": 1}})";
+  const CliRun r = run("find " + file + " --json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("no gait: " + file + ": ipopt not_converged: Ipopt stopped: "
+                       "Maximum_Iterations_Exceeded after 1 iterations, max |c| = "),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, FindCompassHumanAndSetOverride) {
@@ -125,7 +152,20 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   expect_error("find " + p + " --frobnicate", 2, "frobnicate");
   expect_error("find", 2, "problem");
   expect_error("simulate " + p + " --steps 0", 2, "--steps 0: must be an integer >= 1");
-  expect_error("find " + p + " --state 0.2,0.4,-2,0", 1, "no gait");
+  expect_error("find " + p + " --solver bvp4c", 2, "--solver 'bvp4c': accepted: ipopt, newton");
+  expect_error("find " + p + " --segments 0", 2, "--segments 0: must be an integer >= 1");
+  const std::string bad_option = temp_path("bad_option.json");
+  std::ofstream(bad_option) << R"({"model": "simplest", "guess": {"state": [0.2, 0.4, -0.2, -0.016],
+                                   "period": 3.9}, "ipopt": {"tolerance": 1e-9}})";
+  expect_error("find " + bad_option, 2, "ipopt option 'tolerance' = 1e-09: rejected by Ipopt");
+  // Newton needs the guess to complete a step; multiple shooting does not (it may find a
+  // real, verified gait from a guess that falls), but a standing start gives it nothing.
+  expect_error("find " + p + " --solver newton --state 0.2,0.4,-2,0", 1,
+               "no gait: " + p + ": newton guess_failed: the guess does not complete a step: "
+               "step 0: fell forward");
+  const std::string standing = temp_path("standing.json");
+  std::ofstream(standing) << R"({"model": "simplest", "guess": {"state": [0, 0, 0, 0], "period": 0.01}})";
+  expect_error("find " + standing, 1, "no gait: " + standing + ": ipopt not_converged");
 }
 
 TEST(Cli, FailedOutputLeavesNoFile) {

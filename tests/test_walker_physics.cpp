@@ -163,6 +163,58 @@ TEST(WalkerPhysics, CompassImpactEqualsFreeFloatingImpulseSolution) {
   }
 }
 
+// The paper's Appendix A (point feet) as printed, rows 2 scaled differently from ours:
+//   M = [1 + beta (a^2 + b^2 + 1 - 2 b cos phi),  -beta b (b - cos phi);  b - cos phi,  -b]
+//   C q' + g = [beta b phi' (2 theta' - phi') sin phi + beta b sin(theta - phi - gamma)
+//               - (1 + beta (a + 1)) sin(theta - gamma);
+//               theta'^2 sin phi + sin(theta - phi - gamma)]
+//   Q- = [(1 + 2 beta a) cos phi - 2 beta a b,  beta a b;  -a,  0]
+//   Q+ = [Q+11,  -beta b (b - cos phi+);  b - cos phi+,  -b]
+// with Q+11 printed as 1 + beta (a^2 + b^2) + 1 - 2 b cos phi+: a misplaced parenthesis;
+// the angular momentum about the contact gives 1 + beta (a^2 + b^2 + 1 - 2 b cos phi+).
+TEST(WalkerPhysics, CompassAgreesWithThePapersPointFeetEquations) {
+  const auto model = builtin("compass");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-0.4, 0.4);
+  for (const Eigen::VectorXd& p : {vec({0.05, 0.5, 0.5}), vec({0.01, 2.0, 0.2})}) {
+    const double gamma = p[0], beta = p[1], a = p[2], b = 1 - a;
+    for (int trial = 0; trial < 20; ++trial) {
+      const double th = d(rng), phi = d(rng), thd = d(rng), phid = d(rng);
+      Eigen::Matrix2d M;
+      M << 1 + beta * (a * a + b * b + 1 - 2 * b * std::cos(phi)), -beta * b * (b - std::cos(phi)),
+          b - std::cos(phi), -b;
+      const Eigen::Vector2d Cg(beta * b * phid * (2 * thd - phid) * std::sin(phi) +
+                                   beta * b * std::sin(th - phi - gamma) -
+                                   (1 + beta * (a + 1)) * std::sin(th - gamma),
+                               thd * thd * std::sin(phi) + std::sin(th - phi - gamma));
+      const Eigen::Vector2d qdd = M.lu().solve(-Cg);
+      const Eigen::VectorXd x = vec({th, phi, thd, phid});
+      Eigen::VectorXd f(4);
+      model->flow(0, x.data(), p.data(), f.data(), nullptr, nullptr);
+      EXPECT_NEAR(f[2], qdd[0], 1e-13);
+      EXPECT_NEAR(f[3], qdd[1], 1e-13);
+
+      // Impact from a state on the guard (phi- = 2 theta-, phi+ = -phi-).
+      const double tm = -std::abs(th), pm = 2 * tm, pp = -pm;
+      Eigen::Matrix2d Qm, Qp, Qp_printed;
+      Qm << (1 + 2 * beta * a) * std::cos(pm) - 2 * beta * a * b, beta * a * b, -a, 0;
+      Qp << 1 + beta * (a * a + b * b + 1 - 2 * b * std::cos(pp)), -beta * b * (b - std::cos(pp)),
+          b - std::cos(pp), -b;
+      Qp_printed = Qp;
+      Qp_printed(0, 0) = 1 + beta * (a * a + b * b) + 1 - 2 * b * std::cos(pp);
+      const Eigen::Vector2d rates_minus(thd, phid);
+      const Eigen::Vector2d rates_plus = Qp.lu().solve(Qm * rates_minus);
+      const Eigen::VectorXd xm = vec({tm, pm, thd, phid});
+      Eigen::VectorXd xp(4);
+      model->reset(0, xm.data(), p.data(), xp.data(), nullptr, nullptr);
+      EXPECT_NEAR(xp[2], rates_plus[0], 1e-13);
+      EXPECT_NEAR(xp[3], rates_plus[1], 1e-13);
+      const Eigen::Vector2d printed = Qp_printed.lu().solve(Qm * rates_minus);
+      EXPECT_GT((printed - rates_plus).norm(), 1e-6) << "the printed Q+11 differs";
+    }
+  }
+}
+
 TEST(WalkerPhysics, CompassWithMasslessLegsAtTheFeetIsTheSimplestWalker) {
   const auto compass = builtin("compass");
   const auto simplest = builtin("simplest");

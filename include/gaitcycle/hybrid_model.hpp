@@ -38,6 +38,9 @@ struct ModelInfo {
   std::vector<std::string> state_names;  ///< size n
   std::vector<std::string> phase_names;  ///< size K >= 1
   std::vector<ParameterSpec> parameters; ///< size m, in the order of the parameter vector
+  /// Optional bounds on the state (size n each, or empty for none) that keep solvers in
+  /// the physical region, e.g. the stance leg above the slope.
+  std::vector<double> state_lower, state_upper;
   int state_dim() const { return static_cast<int>(state_names.size()); }
   int phase_count() const { return static_cast<int>(phase_names.size()); }
   int parameter_count() const { return static_cast<int>(parameters.size()); }

@@ -10,8 +10,13 @@
 //     "guess": {"state": [0.2, 0.4, -0.2, -0.016], "period": 3.9},
 //     "integrator": {"abs_tol": 1e-10, "rel_tol": 1e-10, "max_phase_time": 30,
 //                    "initial_dt": 1e-3, "max_dt": 0, "output_dt": 0},
-//     "newton": {"max_iterations": 30, "tolerance": 1e-11, "max_halvings": 10}
+//     "newton": {"max_iterations": 30, "tolerance": 1e-11, "max_halvings": 10},
+//     "shooting": {"segments": 4, "min_phase_duration": 1e-3, "max_phase_duration": 0,
+//                  "verify_tolerance": 1e-8,
+//                  "reference": {"state": [...], "period": 3.9, "weight": 1}},
+//     "ipopt": {"tol": 1e-10, "max_iter": 200, "print_level": 0, "linear_solver": "mumps"}
 //   }
+// "ipopt" passes any Ipopt option through by name (integer, number or string values).
 
 #include <Eigen/Core>
 #include <map>
@@ -22,6 +27,7 @@
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/model_registry.hpp"
 #include "gaitcycle/newton.hpp"
+#include "gaitcycle/shooting.hpp"
 #include "gaitcycle/simulation.hpp"
 
 namespace gaitcycle {
@@ -35,6 +41,7 @@ struct Problem {
   std::optional<double> guess_period;
   IntegratorOptions integrator;
   NewtonOptions newton;
+  ShootingOptions shooting;  ///< includes the "ipopt" pass-through options
 };
 
 /// Parameter overrides (e.g. from `--set NAME=VALUE`), applied after the file's values.

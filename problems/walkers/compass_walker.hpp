@@ -26,6 +26,13 @@ inline std::vector<std::string> biped_state_names() {
   return {"theta_st", "phi", "theta_st_dot", "phi_dot"};
 }
 
+/// Stance leg above the slope; the swing leg anywhere short of folding over (solver bounds).
+inline void set_biped_state_bounds(ModelInfo& info) {
+  const double inf = std::numeric_limits<double>::infinity();
+  info.state_lower = {-M_PI / 2, -M_PI, -inf, -inf};
+  info.state_upper = {M_PI / 2, M_PI, inf, inf};
+}
+
 /// Accepted slope range of the walkers (uphill allowed: no gait exists there).
 inline ParameterSpec slope_parameter(double default_value) {
   return {"gamma", "slope angle [rad], positive downhill", default_value, -M_PI / 4, M_PI / 4,
@@ -46,6 +53,7 @@ struct CompassWalker {
     info.description = "point-feet compass gait: hip mass, leg masses at distance a from the feet";
     info.state_names = biped_state_names();
     info.phase_names = {"swing"};
+    set_biped_state_bounds(info);
     info.parameters = {
         slope_parameter(0.0523598775598299),
         {"beta", "leg mass / hip mass (0: Garcia's simplest walker)", 0.5, 0.0,

@@ -30,6 +30,7 @@ struct SimplestWalker {
     info.description = "Garcia et al.'s simplest walking model (massless legs, point feet)";
     info.state_names = biped_state_names();
     info.phase_names = {"swing"};
+    set_biped_state_bounds(info);
     info.parameters = {slope_parameter(0.009)};
     return info;
   }

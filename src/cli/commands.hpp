@@ -11,6 +11,8 @@ struct FindArgs {
   std::string problem;
   std::vector<std::string> sets;
   std::string state;
+  std::string solver = "ipopt";
+  int segments = -1;  ///< -1: the problem file's (default 4)
   bool json = false;
 };
 int run_find(const FindArgs& args);

@@ -13,12 +13,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   FindArgs find;
-  auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess (Newton)");
+  auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess");
   find_cmd->add_option("problem", find.problem, "problem file (JSON)")->required();
   find_cmd->add_option("--set", find.sets, "override a parameter: NAME=VALUE (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   find_cmd->add_option("--state", find.state, "initial guess x1,x2,... (overrides guess.state)");
+  find_cmd->add_option("--solver", find.solver,
+                       "ipopt (multiple shooting, default) or newton (on the step map)");
+  find_cmd->add_option("--segments", find.segments, "shooting segments per phase (default 4)");
   find_cmd->add_flag("--json", find.json, "print one JSON object");
 
   SimulateArgs sim;

@@ -66,10 +66,15 @@ nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values) {
   return pairs;
 }
 
-nlohmann::ordered_json gait_json(const Problem& problem, const FixedPointResult& fp,
-                         const Stability& stability) {
+nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
+                                 const Stability& stability) {
   const ModelInfo& info = problem.model->info();
-  return {
+  nlohmann::ordered_json solver = {{"name", fp.solver},
+                                   {"status", fp.status},
+                                   {"iterations", fp.iterations},
+                                   {"seconds", fp.seconds}};
+  solver.update(fp.solver_details);
+  nlohmann::ordered_json j = {
       {"model", info.name},
       {"params", params_json(problem)},
       {"state_names", info.state_names},
@@ -80,17 +85,15 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FixedPointResult&
       {"max_abs_eigenvalue", stability.max_abs_multiplier},
       {"stable", stability.stable},
       {"residual", fp.residual},
-      {"solver",
-       {{"name", "newton"},
-        {"status", to_string(fp.status)},
-        {"iterations", fp.iterations},
-        {"seconds", fp.seconds}}},
+      {"solver", solver},
       {"integrator",
        {{"abs_tol", problem.integrator.abs_tol}, {"rel_tol", problem.integrator.rel_tol}}},
   };
+  if (!fp.phase_durations.empty()) j["phase_durations"] = fp.phase_durations;
+  return j;
 }
 
-void print_gait(std::ostream& out, const Problem& problem, const FixedPointResult& fp,
+void print_gait(std::ostream& out, const Problem& problem, const FoundGait& fp,
                 const Stability& stability) {
   out << problem.model->info().name << " (" << params_text(problem) << ")\n";
   out << (stability.stable ? "stable" : "unstable") << " period-one gait, period "
@@ -98,12 +101,15 @@ void print_gait(std::ostream& out, const Problem& problem, const FixedPointResul
   out << "fixed point (just after heel strike):\n";
   print_state(out, problem, fp.x);
   out << "multipliers of the step map (by modulus):\n";
-  for (Eigen::Index i = 0; i < stability.multipliers.size(); ++i)
-    out << "  " << complex_text(stability.multipliers[i]) << "   |.| = "
-        << fixed(std::abs(stability.multipliers[i]), 6) << "\n";
+  for (Eigen::Index i = 0; i < stability.multipliers.size(); ++i) {
+    const std::complex<double> z = stability.multipliers[i];
+    // Structural zeros come out at rounding level (|z| ~ 1e-15); show them as zeros.
+    out << "  " << (std::abs(z) < 1e-9 ? std::string(" 0") : complex_text(z))
+        << "   |.| = " << fixed(std::abs(z), 6) << "\n";
+  }
   out << "max |multiplier| on the section: " << fixed(stability.max_abs_multiplier, 6) << "\n";
-  out << "newton: " << fp.iterations << " iterations, max |P(x) - x| = " << sci(fp.residual)
-      << ", " << fixed(fp.seconds * 1e3, 2) << " ms\n";
+  out << fp.solver << ": " << fp.iterations << " iterations, " << fixed(fp.seconds * 1e3, 2)
+      << " ms; event simulation check: max |P(x) - x| = " << sci(fp.residual) << "\n";
 }
 
 nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk) {
@@ -137,10 +143,10 @@ void print_walk(std::ostream& out, const Problem& problem, const Eigen::VectorXd
   print_state(out, problem, x0);
   out << "events (time, pre-impact state -> post-impact state):\n";
   for (const Event& e : walk.events) {
-    out << "  step " << e.step << " phase " << e.phase << "  t = " << fixed(e.time, 8) << "\n   ";
-    for (Eigen::Index i = 0; i < e.x_minus.size(); ++i) out << fixed(e.x_minus[i], 8);
-    out << "\n-> ";
-    for (Eigen::Index i = 0; i < e.x_plus.size(); ++i) out << fixed(e.x_plus[i], 8);
+    out << "  step " << e.step << " phase " << e.phase << "  t = " << fixed(e.time, 8) << "\n     ";
+    for (Eigen::Index i = 0; i < e.x_minus.size(); ++i) out << " " << fixed(e.x_minus[i], 8);
+    out << "\n  -> ";
+    for (Eigen::Index i = 0; i < e.x_plus.size(); ++i) out << " " << fixed(e.x_plus[i], 8);
     out << "\n";
   }
   if (walk.completed())

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "gaitcycle/newton.hpp"
+#include "found_gait.hpp"
 #include "gaitcycle/problem.hpp"
 #include "gaitcycle/simulation.hpp"
 #include "gaitcycle/stability.hpp"
@@ -14,9 +14,9 @@ namespace gaitcycle::cli {
 nlohmann::ordered_json params_json(const Problem& problem);
 nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values);
 
-nlohmann::ordered_json gait_json(const Problem& problem, const FixedPointResult& fp,
-                         const Stability& stability);
-void print_gait(std::ostream& out, const Problem& problem, const FixedPointResult& fp,
+nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& gait,
+                                 const Stability& stability);
+void print_gait(std::ostream& out, const Problem& problem, const FoundGait& gait,
                 const Stability& stability);
 
 nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk);

@@ -1,0 +1,146 @@
+#pragma once
+// A period-one gait as a multiple-shooting nonlinear program, and its solution by Ipopt.
+//
+// Variables z: for each phase k = 0..K-1 and segment j = 0..N-1 the segment's initial
+// state s_kj (n values), then the K phase durations tau_k (each segment of phase k lasts
+// tau_k / N). Constraints c(z) = 0, per phase k, in this order:
+//   continuity  phi_k(s_kj, tau_k / N) - s_k,j+1 = 0        j = 0..N-2   (n each)
+//   guard       g_k(x_k)                       = 0        x_k = phi_k(s_k,N-1, tau_k / N)
+//   reset       Delta_k(x_k) - s_k+1,0         = 0        (phase K closes onto s_00)
+// so there are exactly as many constraints as variables (K (N n + 1)); the cycle closes
+// through the impact map. Jacobian blocks come from the segments' variational equations
+// (d phi / d s = Phi, d phi / d tau_k = f / N) and the AutoDiff Jacobians of guards and
+// resets; the sparsity pattern is fixed. Objective: none by default, or a least-squares
+// pull toward a reference state and/or period that selects among several gaits.
+//
+// The NLP does not know the event semantics (direction, admissibility, "first crossing").
+// A solution is therefore checked afterwards by the event-locating simulator: the step
+// from s_00 must end at the same period and state; if it does not (the NLP found a guard
+// zero that is not the first admissible heel strike, e.g. through the mid-stance scuff),
+// the solution is reported as spurious, never as a gait.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/simulation.hpp"
+
+namespace gaitcycle {
+
+/// Optional least-squares objective: weight/2 (|s_00 - state|^2 + (sum tau - period)^2).
+struct ShootingReference {
+  std::optional<Eigen::VectorXd> state;  ///< pull s_00 toward this
+  std::optional<double> period;          ///< pull sum(tau) toward this
+  double weight = 1.0;
+};
+
+/// Layout, bounds, constraints and exact sparse Jacobian of the shooting NLP. Independent
+/// of any NLP solver (the Ipopt adapter lives in src/).
+class MultipleShootingProblem {
+ public:
+  using Reference = ShootingReference;
+
+  MultipleShootingProblem(const HybridModel& model, Eigen::VectorXd params, int segments,
+                          IntegratorOptions integrator, double min_phase_duration,
+                          double max_phase_duration, Reference reference = {});
+
+  int phases() const { return phases_; }
+  int segments() const { return segments_; }
+  int state_dim() const { return n_; }
+  int variable_count() const { return phases_ * (segments_ * n_ + 1); }
+  int constraint_count() const { return variable_count(); }
+  int state_index(int phase, int segment) const { return (phase * segments_ + segment) * n_; }
+  int duration_index(int phase) const { return phases_ * segments_ * n_ + phase; }
+
+  /// Variable bounds (state bounds of the model, duration bounds).
+  void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+
+  /// Row and column of every Jacobian entry, in the order evaluate() fills values.
+  const std::vector<int>& jacobian_rows() const { return rows_; }
+  const std::vector<int>& jacobian_cols() const { return cols_; }
+
+  /// c(z) and (if jacobian != nullptr) the Jacobian values. Returns false, with `error`
+  /// set, when a segment cannot be integrated (the solver should shorten its step).
+  bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& c, double* jacobian,
+                std::string* error = nullptr) const;
+
+  double objective(const Eigen::VectorXd& z) const;
+  void objective_gradient(const Eigen::VectorXd& z, Eigen::VectorXd& grad) const;
+  bool has_objective() const { return reference_.state || reference_.period; }
+
+  /// Initial variables from a guess: roll the phases out from `x0` (phase k for
+  /// durations[k]), the segment starts sampled along the way.
+  Eigen::VectorXd initial_point(const Eigen::VectorXd& x0,
+                                const std::vector<double>& durations) const;
+
+  const Reference& reference() const { return reference_; }
+
+ private:
+  const HybridModel& model_;
+  Eigen::VectorXd p_;
+  int n_, phases_, segments_;
+  IntegratorOptions integrator_;
+  double min_duration_, max_duration_;
+  Reference reference_;
+  std::vector<int> rows_, cols_;
+  std::vector<int> slots_;  ///< value slot of every entry evaluate() emits, in order
+};
+
+/// A value for an Ipopt option, passed through by name (e.g. {"tol", 1e-10}).
+using IpoptOptionValue = std::variant<int, double, std::string>;
+
+struct ShootingOptions {
+  int segments = 4;                 ///< N per phase; 1 is single shooting
+  double min_phase_duration = 1e-3; ///< lower bound on every tau_k
+  double max_phase_duration = 0.0;  ///< upper bound (0: IntegratorOptions::max_phase_time)
+  /// Accept the NLP solution when the event simulation from s_00 reproduces it to this
+  /// (max |P(x) - x| and |T_event - sum tau|).
+  double verify_tolerance = 1e-8;
+  ShootingReference reference;
+  /// Ipopt options applied after gaitcycle's defaults (tol and constr_viol_tol 1e-12,
+  /// acceptable_tol and acceptable_constr_viol_tol 1e-9,
+  /// max_iter 200, print_level 0, hessian_approximation exact, where "exact" is the
+  /// objective's Hessian without the constraints' curvature sum(lambda_i H_i), which
+  /// vanishes at a feasible point of the square problem; "limited-memory" is L-BFGS).
+  /// Any option Ipopt knows; an option Ipopt rejects is InvalidInput naming it.
+  std::vector<std::pair<std::string, IpoptOptionValue>> ipopt;
+  void validate() const;  ///< throws InvalidInput naming the field
+};
+
+enum class ShootingStatus {
+  kConverged,     ///< Ipopt converged and the event simulation confirms the gait
+  kNotConverged,  ///< Ipopt stopped without a solution
+  kSpurious,      ///< Ipopt's point is not a real gait (event check failed)
+  kGuessFailed,   ///< no usable initial point could be made from the guess
+};
+
+const char* to_string(ShootingStatus status);
+
+struct ShootingResult {
+  ShootingStatus status = ShootingStatus::kNotConverged;
+  std::string message;
+  std::string ipopt_status;     ///< Ipopt's own return status, e.g. "Solve_Succeeded"
+  int iterations = 0;
+  double seconds = 0.0;
+  double constraint_violation = 0.0;  ///< max |c(z)| at Ipopt's last point
+  Eigen::VectorXd x;                  ///< s_00: the fixed point on the section
+  double period = 0.0;                ///< sum of the phase durations
+  std::vector<double> phase_durations;
+  std::vector<Eigen::VectorXd> segment_states;  ///< K * N initial states, phase-major
+  double residual = 0.0;     ///< max |P(x) - x| of the event simulation from x
+  Eigen::MatrixXd dP_dx;     ///< step-map Jacobian at x (event simulation)
+  bool converged() const { return status == ShootingStatus::kConverged; }
+};
+
+/// Solves for a period-one gait from a guess state and period. Phase durations of a
+/// multi-phase model are taken from an event simulation of the guess when it completes,
+/// else the period is split evenly.
+ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eigen::VectorXd& guess,
+                                            double period_guess, const Eigen::VectorXd& p,
+                                            const ShootingOptions& options,
+                                            const IntegratorOptions& integrator);
+
+}  // namespace gaitcycle

@@ -1,0 +1,198 @@
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "format.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/shooting.hpp"
+#include "phase_integrator.hpp"
+
+namespace gaitcycle {
+namespace {
+
+// End state of one segment and the derivatives the Jacobian needs.
+struct SegmentEnd {
+  Eigen::VectorXd x;    // phi(s, tau / N)
+  Eigen::MatrixXd Phi;  // d x / d s
+  Eigen::VectorXd f;    // flow at x (d x / d tau = f / N)
+};
+
+bool integrate_segment(const HybridModel& model, int phase, const Eigen::VectorXd& s,
+                       double duration, const Eigen::VectorXd& p, const IntegratorOptions& options,
+                       bool with_jacobian, SegmentEnd& out, std::string* error) {
+  detail::PhaseRequest request;
+  request.phase = phase;
+  request.fixed_duration = duration;
+  request.sensitivity = with_jacobian ? Sensitivity::kState : Sensitivity::kNone;
+  detail::PhaseRun run = detail::integrate_phase(model, s, p, request, options);
+  if (run.status != StepStatus::kCompleted) {
+    if (error) *error = run.message;
+    return false;
+  }
+  out.x = std::move(run.x);
+  out.Phi = std::move(run.Phi);
+  out.f.resize(out.x.size());
+  model.flow(phase, out.x.data(), p.data(), out.f.data(), nullptr, nullptr);
+  return true;
+}
+
+}  // namespace
+
+MultipleShootingProblem::MultipleShootingProblem(const HybridModel& model, Eigen::VectorXd params,
+                                                 int segments, IntegratorOptions integrator,
+                                                 double min_phase_duration,
+                                                 double max_phase_duration, Reference reference)
+    : model_(model), p_(std::move(params)), n_(model.info().state_dim()),
+      phases_(model.info().phase_count()), segments_(segments), integrator_(integrator),
+      min_duration_(min_phase_duration), max_duration_(max_phase_duration),
+      reference_(std::move(reference)) {
+  if (segments_ < 1)
+    throw InvalidInput("segments = " + std::to_string(segments_) + ": must be an integer >= 1");
+  if (reference_.state && reference_.state->size() != n_)
+    throw InvalidInput("reference state has " + std::to_string(reference_.state->size()) +
+                       " components; the model has " + std::to_string(n_));
+  // Sparsity pattern, block by block, in the order evaluate() fills the values. Entries
+  // that land on the same (row, column) (N = 1, K = 1: the closing -I meets d Delta / d s)
+  // share one slot and are summed.
+  std::map<std::pair<int, int>, int> slot;
+  auto add = [&](int r, int c) {
+    if (slot.emplace(std::make_pair(r, c), static_cast<int>(rows_.size())).second) {
+      rows_.push_back(r);
+      cols_.push_back(c);
+    }
+    slots_.push_back(slot.at({r, c}));
+  };
+  int row = 0;
+  for (int k = 0; k < phases_; ++k) {
+    for (int j = 0; j < segments_; ++j) {
+      const bool last = j == segments_ - 1;
+      const int s_col = state_index(k, j);
+      const int next_col = last ? state_index((k + 1) % phases_, 0) : state_index(k, j + 1);
+      if (last) {  // guard row
+        for (int l = 0; l < n_; ++l) add(row, s_col + l);
+        add(row, duration_index(k));
+        ++row;
+      }
+      for (int i = 0; i < n_; ++i) {  // continuity or reset rows
+        for (int l = 0; l < n_; ++l) add(row + i, s_col + l);
+        add(row + i, duration_index(k));
+        add(row + i, next_col + i);
+      }
+      row += n_;
+    }
+  }
+}
+
+void MultipleShootingProblem::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  const ModelInfo& info = model_.info();
+  const double inf = std::numeric_limits<double>::infinity();
+  lower = Eigen::VectorXd::Constant(variable_count(), -inf);
+  upper = Eigen::VectorXd::Constant(variable_count(), inf);
+  for (int k = 0; k < phases_; ++k) {
+    for (int j = 0; j < segments_; ++j)
+      for (int i = 0; i < n_; ++i) {
+        if (!info.state_lower.empty()) lower[state_index(k, j) + i] = info.state_lower[i];
+        if (!info.state_upper.empty()) upper[state_index(k, j) + i] = info.state_upper[i];
+      }
+    lower[duration_index(k)] = min_duration_;
+    upper[duration_index(k)] = max_duration_;
+  }
+}
+
+bool MultipleShootingProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& c,
+                                       double* jacobian, std::string* error) const {
+  c.resize(constraint_count());
+  if (jacobian) std::fill(jacobian, jacobian + rows_.size(), 0.0);
+  std::size_t cursor = 0;
+  auto put = [&](double v) {
+    if (jacobian) jacobian[slots_[cursor]] += v;
+    ++cursor;
+  };
+  SegmentEnd end;
+  Eigen::VectorXd xplus(n_);
+  Eigen::RowVectorXd gx(n_);
+  Eigen::MatrixXd Rx(n_, n_);
+  int row = 0;
+  for (int k = 0; k < phases_; ++k) {
+    const double h = z[duration_index(k)] / segments_;
+    for (int j = 0; j < segments_; ++j) {
+      const bool last = j == segments_ - 1;
+      const Eigen::VectorXd s = z.segment(state_index(k, j), n_);
+      if (!integrate_segment(model_, k, s, h, p_, integrator_, jacobian != nullptr, end, error))
+        return false;
+      const int next = last ? state_index((k + 1) % phases_, 0) : state_index(k, j + 1);
+      // d/d tau_k of the segment end: the segment lasts tau_k / N.
+      const Eigen::VectorXd dx_dtau = end.f / segments_;
+      if (last) {
+        c[row] = model_.guard(k, end.x.data(), p_.data(), jacobian ? gx.data() : nullptr, nullptr);
+        if (jacobian) {
+          const Eigen::RowVectorXd d = gx * end.Phi;
+          for (int l = 0; l < n_; ++l) put(d[l]);
+          put(gx.dot(dx_dtau));
+        } else {
+          cursor += n_ + 1;
+        }
+        ++row;
+        model_.reset(k, end.x.data(), p_.data(), xplus.data(), jacobian ? Rx.data() : nullptr,
+                     nullptr);
+        c.segment(row, n_) = xplus - z.segment(next, n_);
+      } else {
+        c.segment(row, n_) = end.x - z.segment(next, n_);
+      }
+      if (jacobian) {
+        const Eigen::MatrixXd dS = last ? Eigen::MatrixXd(Rx * end.Phi) : end.Phi;
+        const Eigen::VectorXd dT = last ? Eigen::VectorXd(Rx * dx_dtau) : dx_dtau;
+        for (int i = 0; i < n_; ++i) {
+          for (int l = 0; l < n_; ++l) put(dS(i, l));
+          put(dT[i]);
+          put(-1.0);
+        }
+      } else {
+        cursor += n_ * (n_ + 2);
+      }
+      row += n_;
+    }
+  }
+  return true;
+}
+
+double MultipleShootingProblem::objective(const Eigen::VectorXd& z) const {
+  double f = 0.0;
+  if (reference_.state) f += (z.head(n_) - *reference_.state).squaredNorm();
+  if (reference_.period) {
+    const double T = z.tail(phases_).sum();
+    f += (T - *reference_.period) * (T - *reference_.period);
+  }
+  return 0.5 * reference_.weight * f;
+}
+
+void MultipleShootingProblem::objective_gradient(const Eigen::VectorXd& z,
+                                                 Eigen::VectorXd& grad) const {
+  grad = Eigen::VectorXd::Zero(variable_count());
+  if (reference_.state) grad.head(n_) = reference_.weight * (z.head(n_) - *reference_.state);
+  if (reference_.period)
+    grad.tail(phases_).setConstant(reference_.weight * (z.tail(phases_).sum() - *reference_.period));
+}
+
+Eigen::VectorXd MultipleShootingProblem::initial_point(const Eigen::VectorXd& x0,
+                                                       const std::vector<double>& durations) const {
+  Eigen::VectorXd z(variable_count());
+  Eigen::VectorXd x = x0;
+  SegmentEnd end;
+  for (int k = 0; k < phases_; ++k) {
+    z[duration_index(k)] = durations[k];
+    for (int j = 0; j < segments_; ++j) {
+      z.segment(state_index(k, j), n_) = x;
+      // If the rollout breaks down, keep the last good state for the remaining segments.
+      if (integrate_segment(model_, k, x, durations[k] / segments_, p_, integrator_, false, end,
+                            nullptr))
+        x = end.x;
+    }
+    Eigen::VectorXd xplus(n_);
+    model_.reset(k, x.data(), p_.data(), xplus.data(), nullptr, nullptr);
+    if (xplus.allFinite()) x = xplus;
+  }
+  return z;
+}
+
+}  // namespace gaitcycle

@@ -1,0 +1,329 @@
+// Ipopt behind the multiple-shooting NLP. Ipopt's headers stay in this file.
+
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+
+#include "format.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/shooting.hpp"
+
+namespace gaitcycle {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// Ipopt's bound for "no bound" (nlp_lower_bound_inf / nlp_upper_bound_inf defaults).
+constexpr double kIpoptInfinity = 1e19;
+
+class ShootingTnlp : public Ipopt::TNLP {
+ public:
+  ShootingTnlp(const MultipleShootingProblem& problem, Eigen::VectorXd start)
+      : problem_(problem), start_(std::move(start)), z_(start_) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = problem_.variable_count();
+    m = problem_.constraint_count();
+    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size());
+    nnz_h_lag = problem_.has_objective() ? hessian_count() : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    Eigen::VectorXd lower, upper;
+    problem_.bounds(lower, upper);
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = std::isfinite(lower[i]) ? lower[i] : -kIpoptInfinity;
+      x_u[i] = std::isfinite(upper[i]) ? upper[i] : kIpoptInfinity;
+    }
+    std::fill(g_l, g_l + m, 0.0);
+    std::fill(g_u, g_u + m, 0.0);
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    if (init_x) std::copy(start_.data(), start_.data() + n, x);
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    obj_value = problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    Eigen::VectorXd g;
+    problem_.objective_gradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
+    std::copy(g.data(), g.data() + n, grad_f);
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    if (!update(n, x, new_x)) return false;
+    std::copy(c_.data(), c_.data() + m, g);
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele_jac, Index* iRow,
+                  Index* jCol, Number* values) override {
+    if (!values) {
+      for (Index k = 0; k < nele_jac; ++k) {
+        iRow[k] = problem_.jacobian_rows()[k];
+        jCol[k] = problem_.jacobian_cols()[k];
+      }
+      return true;
+    }
+    if (!update(n, x, new_x)) return false;
+    std::copy(jac_.begin(), jac_.end(), values);
+    return true;
+  }
+
+  // Hessian of the objective only: the constraints' curvature sum(lambda_i H_i) is left
+  // out (it vanishes at a feasible point of the square problem without objective).
+  bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
+              Index* iRow, Index* jCol, Number* values) override {
+    const int n = problem_.state_dim(), K = problem_.phases();
+    const auto& ref = problem_.reference();
+    Index k = 0;
+    auto entry = [&](int r, int c, double v) {
+      if (values)
+        values[k] = obj_factor * v;
+      else
+        iRow[k] = r, jCol[k] = c;
+      ++k;
+    };
+    if (ref.state)
+      for (int i = 0; i < n; ++i) entry(i, i, ref.weight);
+    if (ref.period)
+      for (int a = 0; a < K; ++a)
+        for (int b = 0; b <= a; ++b)
+          entry(problem_.duration_index(a), problem_.duration_index(b), ref.weight);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number* g, const Number*, Number,
+                         const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    violation_ = m > 0 ? Eigen::Map<const Eigen::VectorXd>(g, m).lpNorm<Eigen::Infinity>() : 0.0;
+    iterations_ = ip_data ? ip_data->iter_count() : 0;
+  }
+
+  const Eigen::VectorXd& solution() const { return z_; }
+  double violation() const { return violation_; }
+  int iterations() const { return iterations_; }
+  const std::string& last_error() const { return error_; }
+
+ private:
+  Index hessian_count() const {
+    const auto& ref = problem_.reference();
+    const int K = problem_.phases();
+    return (ref.state ? problem_.state_dim() : 0) + (ref.period ? K * (K + 1) / 2 : 0);
+  }
+
+  // One integration with sensitivities per new point serves both g and its Jacobian.
+  bool update(Index n, const Number* x, bool new_x) {
+    if (!new_x && valid_) return true;
+    const Eigen::Map<const Eigen::VectorXd> z(x, n);
+    jac_.resize(problem_.jacobian_rows().size());
+    valid_ = problem_.evaluate(z, c_, jac_.data(), &error_);
+    return valid_;
+  }
+
+  const MultipleShootingProblem& problem_;
+  Eigen::VectorXd start_, z_, c_;
+  std::vector<double> jac_;
+  bool valid_ = false;
+  std::string error_;
+  double violation_ = 0.0;
+  int iterations_ = 0;
+};
+
+const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown";
+}
+
+void set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOptionValue& value) {
+  bool ok = false;
+  std::string text;
+  if (const int* i = std::get_if<int>(&value)) {
+    ok = list.SetIntegerValue(name, *i);
+    text = std::to_string(*i);
+    // Ipopt is strict about types: an integer given for a numeric option is fine too.
+    if (!ok) ok = list.SetNumericValue(name, *i);
+  } else if (const double* d = std::get_if<double>(&value)) {
+    ok = list.SetNumericValue(name, *d);
+    text = format_number(*d);
+  } else {
+    text = std::get<std::string>(value);
+    ok = list.SetStringValue(name, text);
+  }
+  if (!ok)
+    throw InvalidInput("ipopt option '" + name + "' = " + text +
+                       ": rejected by Ipopt (unknown option, wrong type or out of range)");
+}
+
+}  // namespace
+
+void ShootingOptions::validate() const {
+  if (segments < 1 || segments > 1000)
+    throw InvalidInput("shooting option 'segments' = " + std::to_string(segments) +
+                       ": must be an integer in [1, 1000]");
+  if (!(std::isfinite(min_phase_duration) && min_phase_duration > 0))
+    throw InvalidInput("shooting option 'min_phase_duration' = " + format_number(min_phase_duration) +
+                       ": must be a finite number > 0");
+  if (!(std::isfinite(max_phase_duration) && max_phase_duration >= 0))
+    throw InvalidInput("shooting option 'max_phase_duration' = " + format_number(max_phase_duration) +
+                       ": must be a finite number >= 0 (0: the integrator's max_phase_time)");
+  if (!(std::isfinite(verify_tolerance) && verify_tolerance > 0))
+    throw InvalidInput("shooting option 'verify_tolerance' = " + format_number(verify_tolerance) +
+                       ": must be a finite number > 0");
+  if (!(std::isfinite(reference.weight) && reference.weight > 0))
+    throw InvalidInput("shooting option 'reference.weight' = " + format_number(reference.weight) +
+                       ": must be a finite number > 0");
+}
+
+const char* to_string(ShootingStatus status) {
+  switch (status) {
+    case ShootingStatus::kConverged: return "converged";
+    case ShootingStatus::kNotConverged: return "not_converged";
+    case ShootingStatus::kSpurious: return "spurious";
+    case ShootingStatus::kGuessFailed: return "guess_failed";
+  }
+  return "unknown";
+}
+
+ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eigen::VectorXd& guess,
+                                            double period_guess, const Eigen::VectorXd& p,
+                                            const ShootingOptions& options,
+                                            const IntegratorOptions& integrator) {
+  options.validate();
+  integrator.validate();
+  check_dimensions(model, guess, p, "guess state");
+  if (!(std::isfinite(period_guess) && period_guess > 0))
+    throw InvalidInput("period guess = " + format_number(period_guess) + ": must be > 0");
+  const auto start = std::chrono::steady_clock::now();
+  const int K = model.info().phase_count();
+  const double max_duration =
+      options.max_phase_duration > 0 ? options.max_phase_duration : integrator.max_phase_time;
+
+  ShootingResult result;
+  auto done = [&](ShootingStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+
+  // Phase durations: from an event simulation of the guess if it completes (rescaled to
+  // the period guess), else an even split.
+  std::vector<double> durations(K, period_guess / K);
+  if (K > 1) {
+    const StepResult probe = simulate_step(model, guess, p, integrator);
+    if (probe.completed())
+      for (int k = 0; k < K; ++k)
+        durations[k] = probe.phase_durations[k] * period_guess / probe.period;
+  }
+  for (double& d : durations) d = std::min(std::max(d, options.min_phase_duration), max_duration);
+
+  const MultipleShootingProblem problem(model, p, options.segments, integrator,
+                                        options.min_phase_duration, max_duration,
+                                        options.reference);
+  const Eigen::VectorXd z0 = problem.initial_point(guess, durations);
+  if (!z0.allFinite())
+    return done(ShootingStatus::kGuessFailed, "the rollout of the guess is not finite");
+
+  int print_level = 0;
+  for (const auto& [name, value] : options.ipopt)
+    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+      new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
+  Ipopt::OptionsList& list = *app->Options();
+  // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
+  // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
+  // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
+  set_option(list, "tol", 1e-12);
+  set_option(list, "constr_viol_tol", 1e-12);
+  set_option(list, "acceptable_tol", 1e-9);
+  set_option(list, "acceptable_constr_viol_tol", 1e-9);
+  set_option(list, "max_iter", 200);
+  set_option(list, "print_level", 0);
+  set_option(list, "sb", std::string("yes"));
+  // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.7x less
+  // time (bench/bench_fixed_point, README).
+  set_option(list, "hessian_approximation", std::string("exact"));
+  for (const auto& [name, value] : options.ipopt) set_option(list, name, value);
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    return done(ShootingStatus::kNotConverged, "Ipopt could not be initialised");
+
+  Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  result.ipopt_status = ipopt_status_name(status);
+  result.iterations = tnlp->iterations();
+  result.constraint_violation = tnlp->violation();
+
+  const Eigen::VectorXd& z = tnlp->solution();
+  const int n = problem.state_dim();
+  result.x = z.head(n);
+  for (int k = 0; k < K; ++k) result.phase_durations.push_back(z[problem.duration_index(k)]);
+  result.period = z.tail(K).sum();
+  for (int k = 0; k < K; ++k)
+    for (int j = 0; j < options.segments; ++j)
+      result.segment_states.push_back(z.segment(problem.state_index(k, j), n));
+  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level)
+    return done(ShootingStatus::kNotConverged,
+                std::string("Ipopt stopped: ") + result.ipopt_status + " after " +
+                    std::to_string(result.iterations) + " iterations, max |c| = " +
+                    format_number(result.constraint_violation) +
+                    (tnlp->last_error().empty() ? "" : " (last integration: " + tnlp->last_error() + ")"));
+
+  // The event simulator must agree: same period, same state after the step.
+  const StepResult check = simulate_step(model, result.x, p, integrator, Sensitivity::kState);
+  if (!check.completed())
+    return done(ShootingStatus::kSpurious,
+                "Ipopt's point does not walk: " + check.message);
+  result.residual = (check.x_end - result.x).lpNorm<Eigen::Infinity>();
+  result.dP_dx = check.dP_dx;
+  const double period_gap = std::abs(check.period - result.period);
+  if (result.residual > options.verify_tolerance || period_gap > options.verify_tolerance)
+    return done(ShootingStatus::kSpurious,
+                "Ipopt's point is not a gait of the event simulation: its step ends at T = " +
+                    format_number(check.period) + " (NLP: " + format_number(result.period) +
+                    "), max |P(x) - x| = " + format_number(result.residual) +
+                    " (a guard zero inside a segment, e.g. the mid-stance scuff, or an "
+                    "inadmissible one)");
+  return done(ShootingStatus::kConverged,
+              "converged: " + result.ipopt_status + ", max |c| = " +
+                  format_number(result.constraint_violation));
+}
+
+}  // namespace gaitcycle

@@ -1,0 +1,219 @@
+// The multiple-shooting NLP and its Ipopt solution: the exact sparse Jacobian against
+// finite differences, convergence from rough guesses, independence of the segment count,
+// agreement with Newton on the step map, and honest failures.
+
+#include <dirent.h>
+
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/newton.hpp"
+#include "gaitcycle/problem.hpp"
+#include "gaitcycle/shooting.hpp"
+#include "gaitcycle/stability.hpp"
+#include "test_support.hpp"
+
+namespace gaitcycle::testing {
+namespace {
+
+// Two independent solvers: Newton on the event-located step map vs multiple shooting with
+// fixed-duration segments. Both integrate at 1e-10, so the fixed point each finds is
+// within ~1e-10 of the exact one; 1e-9 is the agreement bar.
+constexpr double kSolverAgreement = 1e-9;
+
+Eigen::VectorXd long_gait() { return vec({0.20031090055, 0.40062180110, -0.19983247301, -0.01582300}); }
+
+Eigen::MatrixXd dense_jacobian(const MultipleShootingProblem& nlp, const std::vector<double>& values) {
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(nlp.constraint_count(), nlp.variable_count());
+  for (std::size_t k = 0; k < values.size(); ++k)
+    J(nlp.jacobian_rows()[k], nlp.jacobian_cols()[k]) += values[k];
+  return J;
+}
+
+struct JacobianCase {
+  std::string label;
+  std::string model;
+  Eigen::VectorXd p, x0;
+  double period;
+  int segments;
+};
+
+void PrintTo(const JacobianCase& c, std::ostream* os) { *os << c.label; }
+
+class ShootingJacobian : public ::testing::TestWithParam<JacobianCase> {};
+
+TEST_P(ShootingJacobian, MatchesFiniteDifferences) {
+  const JacobianCase& c = GetParam();
+  const auto model = builtin(c.model);
+  IntegratorOptions tight;
+  tight.abs_tol = tight.rel_tol = 1e-13;
+  const MultipleShootingProblem nlp(*model, c.p, c.segments, tight, 1e-3, 30.0);
+  // A point away from the solution: the rollout of a perturbed guess, perturbed again.
+  Eigen::VectorXd z = nlp.initial_point(c.x0, {c.period});
+  for (Eigen::Index i = 0; i < z.size(); ++i) z[i] += 1e-3 * std::sin(1.0 + i);
+  Eigen::VectorXd cz;
+  std::vector<double> values(nlp.jacobian_rows().size());
+  ASSERT_TRUE(nlp.evaluate(z, cz, values.data()));
+  EXPECT_EQ(cz.size(), nlp.constraint_count());
+  auto constraints = [&](const Eigen::VectorXd& zz) {
+    Eigen::VectorXd out;
+    EXPECT_TRUE(nlp.evaluate(zz, out, nullptr));
+    return out;
+  };
+  // Richardson differences of integrated segments (see test_step_map for the tolerance).
+  EXPECT_TRUE(matrices_near(dense_jacobian(nlp, values), richardson_difference(constraints, z, 10.0),
+                            1e-6))
+      << c.label;
+  // With sensitivities the error control also watches Phi, so the step sequence (not the
+  // answer) changes: values agree to the integration accuracy (1e-13 per step).
+  EXPECT_TRUE(matrices_near(constraints(z), cz, 1e-11));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, ShootingJacobian,
+    ::testing::Values(JacobianCase{"simplest_single", "simplest", vec({0.009}), long_gait(), 3.9, 1},
+                      JacobianCase{"simplest_three", "simplest", vec({0.009}), long_gait(), 3.9, 3},
+                      JacobianCase{"compass_two", "compass", vec({0.0523598775598299, 0.5, 0.5}),
+                                   vec({0.27, 0.54, -0.35, -0.23}), 2.3, 2}),
+    [](const auto& info) { return info.param.label; });
+
+ShootingResult solve(const std::string& model, const Eigen::VectorXd& guess, double period,
+                     const Eigen::VectorXd& p, int segments = 4) {
+  ShootingOptions options;
+  options.segments = segments;
+  return solve_gait_multiple_shooting(*builtin(model), guess, period, p, options, IntegratorOptions{});
+}
+
+FixedPointResult newton(const std::string& model, const Eigen::VectorXd& guess, const Eigen::VectorXd& p) {
+  return find_fixed_point_newton(*builtin(model), guess, p, NewtonOptions{}, IntegratorOptions{});
+}
+
+TEST(Shooting, RoughGuessConvergesToTheLongGait) {
+  // Every state component and the period 20% off.
+  const Eigen::VectorXd p = vec({0.009});
+  const auto r = solve("simplest", 1.2 * long_gait(), 1.2 * 3.8825, p);
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.x[0], 0.20031090049483, 1e-8);  // Garcia et al. (literature.md)
+  EXPECT_NEAR(r.x[2], -0.19983247291764, 1e-8);
+  EXPECT_LT(r.constraint_violation, 1e-9);
+  EXPECT_LT(r.residual, 1e-8);
+  EXPECT_EQ(r.ipopt_status, "Solve_Succeeded");
+  EXPECT_EQ(r.segment_states.size(), 4u);
+  EXPECT_TRUE(analyze_stability(*builtin("simplest"), r.x, p, r.dP_dx).stable);
+}
+
+TEST(Shooting, SegmentCountDoesNotChangeTheGait) {
+  const Eigen::VectorXd p = vec({0.009});
+  const auto ref = newton("simplest", long_gait(), p);
+  ASSERT_TRUE(ref.converged());
+  for (int segments : {1, 4, 16}) {
+    const auto r = solve("simplest", 1.1 * long_gait(), 3.6, p, segments);
+    ASSERT_TRUE(r.converged()) << "N = " << segments << ": " << r.message;
+    EXPECT_TRUE(matrices_near(r.x, ref.x, kSolverAgreement)) << "N = " << segments;
+    EXPECT_NEAR(r.period, ref.period, kSolverAgreement) << "N = " << segments;
+    EXPECT_EQ(static_cast<int>(r.segment_states.size()), segments);
+  }
+}
+
+TEST(Shooting, ShortGaitFromAGuessNearIt) {
+  const Eigen::VectorXd p = vec({0.009});
+  const auto r = solve("simplest", vec({0.1949, 0.3898, -0.2049, -0.0152}), 3.2, p);
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.x[0], 0.19393736960624, 1e-8);
+  EXPECT_NEAR(r.x[2], -0.20386692731962, 1e-8);
+  const Stability s = analyze_stability(*builtin("simplest"), r.x, p, r.dP_dx);
+  EXPECT_FALSE(s.stable);
+  EXPECT_NEAR(s.max_abs_multiplier, 4.0, 0.05);
+}
+
+TEST(Shooting, CompassGoswamiAgreesWithNewton) {
+  const Eigen::VectorXd p = vec({0.0523598775598299, 0.5, 0.5});
+  const Eigen::VectorXd guess = vec({0.25, 0.5, -0.32, -0.2});
+  const auto r = solve("compass", guess, 2.1, p);
+  const auto ref = newton("compass", guess, p);
+  ASSERT_TRUE(r.converged()) << r.message;
+  ASSERT_TRUE(ref.converged()) << ref.message;
+  EXPECT_TRUE(matrices_near(r.x, ref.x, kSolverAgreement));
+  EXPECT_NEAR(r.period, ref.period, kSolverAgreement);
+}
+
+TEST(Shooting, BothSolversAgreeOnEveryShippedProblem) {
+  const ModelRegistry registry = walkers::builtin_registry();
+  DIR* dir = opendir(GAITCYCLE_PROBLEMS);
+  ASSERT_NE(dir, nullptr);
+  int checked = 0;
+  while (const dirent* entry = readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".json") continue;
+    const Problem problem = load_problem_file(std::string(GAITCYCLE_PROBLEMS) + "/" + name, registry);
+    ASSERT_TRUE(problem.guess_state && problem.guess_period) << name;
+    const auto a = find_fixed_point_newton(*problem.model, *problem.guess_state, problem.params,
+                                           problem.newton, problem.integrator);
+    const auto b = solve_gait_multiple_shooting(*problem.model, *problem.guess_state,
+                                                *problem.guess_period, problem.params,
+                                                problem.shooting, problem.integrator);
+    ASSERT_TRUE(a.converged()) << name << ": " << a.message;
+    ASSERT_TRUE(b.converged()) << name << ": " << b.message;
+    EXPECT_TRUE(matrices_near(a.x, b.x, kSolverAgreement)) << name;
+    ++checked;
+  }
+  closedir(dir);
+  EXPECT_GE(checked, 2);
+}
+
+TEST(Shooting, UnconvergedSolveIsNotAGait) {
+  ShootingOptions options;
+  options.ipopt.push_back({"max_iter", 1});
+  const auto r = solve_gait_multiple_shooting(*builtin("simplest"), 1.2 * long_gait(), 4.6,
+                                              vec({0.009}), options, IntegratorOptions{});
+  EXPECT_EQ(r.status, ShootingStatus::kNotConverged);
+  EXPECT_EQ(r.ipopt_status, "Maximum_Iterations_Exceeded");
+  EXPECT_NE(r.message.find("max |c| = "), std::string::npos) << r.message;
+  EXPECT_GT(r.constraint_violation, 1e-6);
+}
+
+TEST(Shooting, CollapseToAZeroLengthStepIsNotAGait) {
+  // From a standing start the NLP drifts to the degenerate "step" of minimal duration at
+  // the upright state (guard and reset nearly satisfied); it must not come back as a gait.
+  const auto r = solve("simplest", vec({0.0, 0.0, 0.0, 0.0}), 0.01, vec({0.009}));
+  EXPECT_FALSE(r.converged());
+  EXPECT_TRUE(r.status == ShootingStatus::kNotConverged || r.status == ShootingStatus::kSpurious)
+      << to_string(r.status);
+}
+
+TEST(Shooting, ReferenceObjectiveAndGradient) {
+  ShootingReference ref;
+  ref.state = vec({0.19, 0.38, -0.2, -0.015});
+  ref.period = 3.1;
+  ref.weight = 2.0;
+  const MultipleShootingProblem nlp(*builtin("simplest"), vec({0.009}), 3, IntegratorOptions{},
+                                    1e-3, 30.0, ref);
+  const Eigen::VectorXd z = nlp.initial_point(long_gait(), {3.9});
+  Eigen::VectorXd grad;
+  nlp.objective_gradient(z, grad);
+  auto f = [&](const Eigen::VectorXd& zz) { return vec({nlp.objective(zz)}); };
+  EXPECT_TRUE(matrices_near(grad.transpose(), central_difference(f, z), 1e-8));
+  EXPECT_NEAR(nlp.objective(z), 0.5 * 2.0 * ((long_gait() - *ref.state).squaredNorm() + 0.8 * 0.8), 1e-12);
+  // With the objective on, the square problem still converges to the gait nearest the guess.
+  ShootingOptions options;
+  options.reference = ref;
+  const auto r = solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, vec({0.009}),
+                                              options, IntegratorOptions{});
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.x[0], 0.20031090049483, 1e-8);
+}
+
+TEST(Shooting, InvalidOptionsAreInvalidInput) {
+  ShootingOptions bad;
+  bad.ipopt.push_back({"no_such_option", 3});
+  EXPECT_THROW(solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, vec({0.009}),
+                                            bad, IntegratorOptions{}),
+               InvalidInput);
+  ShootingOptions zero;
+  zero.segments = 0;
+  EXPECT_THROW(zero.validate(), InvalidInput);
+  EXPECT_THROW(solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), -1.0, vec({0.009}),
+                                            ShootingOptions{}, IntegratorOptions{}),
+               InvalidInput);
+}
+
+}  // namespace
+}  // namespace gaitcycle::testing
