@@ -41,11 +41,12 @@ bool integrate_segment(const HybridModel& model, int phase, const Eigen::VectorX
 MultipleShootingProblem::MultipleShootingProblem(const HybridModel& model, Eigen::VectorXd params,
                                                  int segments, IntegratorOptions integrator,
                                                  double min_phase_duration,
-                                                 double max_phase_duration, Reference reference)
+                                                 double max_phase_duration, Reference reference,
+                                                 bool guards)
     : model_(model), p_(std::move(params)), n_(model.info().state_dim()),
       phases_(model.info().phase_count()), segments_(segments), integrator_(integrator),
       min_duration_(min_phase_duration), max_duration_(max_phase_duration),
-      reference_(std::move(reference)) {
+      reference_(std::move(reference)), guards_(guards) {
   if (segments_ < 1)
     throw InvalidInput("segments = " + std::to_string(segments_) + ": must be an integer >= 1");
   if (reference_.state && reference_.state->size() != n_)
@@ -68,7 +69,7 @@ MultipleShootingProblem::MultipleShootingProblem(const HybridModel& model, Eigen
       const bool last = j == segments_ - 1;
       const int s_col = state_index(k, j);
       const int next_col = last ? state_index((k + 1) % phases_, 0) : state_index(k, j + 1);
-      if (last) {  // guard row
+      if (last && guards_) {  // guard row
         for (int l = 0; l < n_; ++l) add(row, s_col + l);
         add(row, duration_index(k));
         ++row;
@@ -123,7 +124,7 @@ bool MultipleShootingProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd
       const int next = last ? state_index((k + 1) % phases_, 0) : state_index(k, j + 1);
       // d/d tau_k of the segment end: the segment lasts tau_k / N.
       const Eigen::VectorXd dx_dtau = end.f / segments_;
-      if (last) {
+      if (last && guards_) {
         c[row] = model_.guard(k, end.x.data(), p_.data(), jacobian ? gx.data() : nullptr, nullptr);
         if (jacobian) {
           const Eigen::RowVectorXd d = gx * end.Phi;
@@ -133,6 +134,8 @@ bool MultipleShootingProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd
           cursor += n_ + 1;
         }
         ++row;
+      }
+      if (last) {
         model_.reset(k, end.x.data(), p_.data(), xplus.data(), jacobian ? Rx.data() : nullptr,
                      nullptr);
         c.segment(row, n_) = xplus - z.segment(next, n_);

@@ -192,6 +192,56 @@ void set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOp
                        ": rejected by Ipopt (unknown option, wrong type or out of range)");
 }
 
+// What one Ipopt solve returns.
+struct IpoptRun {
+  std::string status;
+  bool ok = false;
+  Eigen::VectorXd z;
+  double violation = 0.0;
+  int iterations = 0;
+  std::string error;  // last integration failure, if any
+  bool succeeded() const { return ok; }
+};
+
+IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
+                   const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  int print_level = 0;
+  for (const auto& [name, value] : overrides)
+    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+      new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
+  Ipopt::OptionsList& list = *app->Options();
+  // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
+  // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
+  // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
+  set_option(list, "tol", 1e-12);
+  set_option(list, "constr_viol_tol", 1e-12);
+  set_option(list, "acceptable_tol", 1e-9);
+  set_option(list, "acceptable_constr_viol_tol", 1e-9);
+  set_option(list, "max_iter", 200);
+  set_option(list, "print_level", 0);
+  set_option(list, "sb", std::string("yes"));
+  // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
+  // less time (bench/bench_fixed_point, README).
+  set_option(list, "hessian_approximation", std::string("exact"));
+  for (const auto& [name, value] : overrides) set_option(list, name, value);
+  IpoptRun run;
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    run.status = "Initialization_Failed";
+    run.z = z0;
+    return run;
+  }
+  Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  run.status = ipopt_status_name(status);
+  run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  run.z = tnlp->solution();
+  run.violation = tnlp->violation();
+  run.iterations = tnlp->iterations();
+  run.error = tnlp->last_error();
+  return run;
+}
+
 }  // namespace
 
 void ShootingOptions::validate() const {
@@ -262,36 +312,29 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
   if (!z0.allFinite())
     return done(ShootingStatus::kGuessFailed, "the rollout of the guess is not finite");
 
-  int print_level = 0;
-  for (const auto& [name, value] : options.ipopt)
-    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
-      new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
-  Ipopt::OptionsList& list = *app->Options();
-  // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
-  // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
-  // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
-  set_option(list, "tol", 1e-12);
-  set_option(list, "constr_viol_tol", 1e-12);
-  set_option(list, "acceptable_tol", 1e-9);
-  set_option(list, "acceptable_constr_viol_tol", 1e-9);
-  set_option(list, "max_iter", 200);
-  set_option(list, "print_level", 0);
-  set_option(list, "sb", std::string("yes"));
-  // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.7x less
-  // time (bench/bench_fixed_point, README).
-  set_option(list, "hessian_approximation", std::string("exact"));
-  for (const auto& [name, value] : options.ipopt) set_option(list, name, value);
-  if (app->Initialize() != Ipopt::Solve_Succeeded)
-    return done(ShootingStatus::kNotConverged, "Ipopt could not be initialised");
-
-  Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
-  result.ipopt_status = ipopt_status_name(status);
-  result.iterations = tnlp->iterations();
-  result.constraint_violation = tnlp->violation();
-
-  const Eigen::VectorXd& z = tnlp->solution();
+  // With a reference, first let the objective choose among the closed orbits of the NLP
+  // without its guard rows (K free durations), then solve the square problem from there:
+  // in the square problem alone the objective cannot steer the step.
+  Eigen::VectorXd start_point = z0;
+  std::string selection;
+  if (problem.has_objective()) {
+    const MultipleShootingProblem free_durations(model, p, options.segments, integrator,
+                                                 options.min_phase_duration, max_duration,
+                                                 options.reference, /*guards=*/false);
+    const IpoptRun stage = run_ipopt(free_durations, z0, options.ipopt);
+    if (stage.succeeded()) {
+      start_point = stage.z;
+      selection = "; reference stage: " + stage.status + " in " + std::to_string(stage.iterations) +
+                  " iterations";
+    } else {
+      selection = "; reference stage failed (" + stage.status + "), started from the guess";
+    }
+  }
+  const IpoptRun run = run_ipopt(problem, start_point, options.ipopt);
+  result.ipopt_status = run.status;
+  result.iterations = run.iterations;
+  result.constraint_violation = run.violation;
+  const Eigen::VectorXd& z = run.z;
   const int n = problem.state_dim();
   result.x = z.head(n);
   for (int k = 0; k < K; ++k) result.phase_durations.push_back(z[problem.duration_index(k)]);
@@ -299,12 +342,12 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
   for (int k = 0; k < K; ++k)
     for (int j = 0; j < options.segments; ++j)
       result.segment_states.push_back(z.segment(problem.state_index(k, j), n));
-  if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level)
+  if (!run.succeeded())
     return done(ShootingStatus::kNotConverged,
                 std::string("Ipopt stopped: ") + result.ipopt_status + " after " +
                     std::to_string(result.iterations) + " iterations, max |c| = " +
                     format_number(result.constraint_violation) +
-                    (tnlp->last_error().empty() ? "" : " (last integration: " + tnlp->last_error() + ")"));
+                    (run.error.empty() ? "" : " (last integration: " + run.error + ")") + selection);
 
   // The event simulator must agree: same period, same state after the step.
   const StepResult check = simulate_step(model, result.x, p, integrator, Sensitivity::kState);
@@ -323,7 +366,7 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
                     "inadmissible one)");
   return done(ShootingStatus::kConverged,
               "converged: " + result.ipopt_status + ", max |c| = " +
-                  format_number(result.constraint_violation));
+                  format_number(result.constraint_violation) + selection);
 }
 
 }  // namespace gaitcycle

@@ -4,6 +4,8 @@
 
 #include <dirent.h>
 
+#include <optional>
+
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/problem.hpp"
@@ -34,6 +36,7 @@ struct JacobianCase {
   Eigen::VectorXd p, x0;
   double period;
   int segments;
+  bool guards = true;
 };
 
 void PrintTo(const JacobianCase& c, std::ostream* os) { *os << c.label; }
@@ -45,7 +48,7 @@ TEST_P(ShootingJacobian, MatchesFiniteDifferences) {
   const auto model = builtin(c.model);
   IntegratorOptions tight;
   tight.abs_tol = tight.rel_tol = 1e-13;
-  const MultipleShootingProblem nlp(*model, c.p, c.segments, tight, 1e-3, 30.0);
+  const MultipleShootingProblem nlp(*model, c.p, c.segments, tight, 1e-3, 30.0, {}, c.guards);
   // A point away from the solution: the rollout of a perturbed guess, perturbed again.
   Eigen::VectorXd z = nlp.initial_point(c.x0, {c.period});
   for (Eigen::Index i = 0; i < z.size(); ++i) z[i] += 1e-3 * std::sin(1.0 + i);
@@ -53,6 +56,7 @@ TEST_P(ShootingJacobian, MatchesFiniteDifferences) {
   std::vector<double> values(nlp.jacobian_rows().size());
   ASSERT_TRUE(nlp.evaluate(z, cz, values.data()));
   EXPECT_EQ(cz.size(), nlp.constraint_count());
+  EXPECT_EQ(nlp.constraint_count(), nlp.variable_count() - (c.guards ? 0 : nlp.phases()));
   auto constraints = [&](const Eigen::VectorXd& zz) {
     Eigen::VectorXd out;
     EXPECT_TRUE(nlp.evaluate(zz, out, nullptr));
@@ -72,7 +76,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(JacobianCase{"simplest_single", "simplest", vec({0.009}), long_gait(), 3.9, 1},
                       JacobianCase{"simplest_three", "simplest", vec({0.009}), long_gait(), 3.9, 3},
                       JacobianCase{"compass_two", "compass", vec({0.0523598775598299, 0.5, 0.5}),
-                                   vec({0.27, 0.54, -0.35, -0.23}), 2.3, 2}),
+                                   vec({0.27, 0.54, -0.35, -0.23}), 2.3, 2},
+                      JacobianCase{"simplest_no_guards", "simplest", vec({0.009}), long_gait(), 3.9,
+                                   2, false}),
     [](const auto& info) { return info.param.label; });
 
 ShootingResult solve(const std::string& model, const Eigen::VectorXd& guess, double period,
@@ -181,7 +187,7 @@ TEST(Shooting, CollapseToAZeroLengthStepIsNotAGait) {
 
 TEST(Shooting, ReferenceObjectiveAndGradient) {
   ShootingReference ref;
-  ref.state = vec({0.19, 0.38, -0.2, -0.015});
+  ref.state = vec({0.2, 0.4, -0.2, -0.016});
   ref.period = 3.1;
   ref.weight = 2.0;
   const MultipleShootingProblem nlp(*builtin("simplest"), vec({0.009}), 3, IntegratorOptions{},
@@ -192,13 +198,41 @@ TEST(Shooting, ReferenceObjectiveAndGradient) {
   auto f = [&](const Eigen::VectorXd& zz) { return vec({nlp.objective(zz)}); };
   EXPECT_TRUE(matrices_near(grad.transpose(), central_difference(f, z), 1e-8));
   EXPECT_NEAR(nlp.objective(z), 0.5 * 2.0 * ((long_gait() - *ref.state).squaredNorm() + 0.8 * 0.8), 1e-12);
-  // With the objective on, the square problem still converges to the gait nearest the guess.
+  // A guess at a gait stays there with a reference at that gait.
   ShootingOptions options;
   options.reference = ref;
+  options.reference.period = 3.88;
   const auto r = solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, vec({0.009}),
                                               options, IntegratorOptions{});
   ASSERT_TRUE(r.converged()) << r.message;
   EXPECT_NEAR(r.x[0], 0.20031090049483, 1e-8);
+}
+
+// From a guess midway between the two gaits, the reference decides which one is found
+// (reference stage without guards, then the square problem).
+TEST(Shooting, ReferenceSelectsTheGait) {
+  const Eigen::VectorXd midway = vec({0.197, 0.394, -0.2016, -0.0155});
+  const Eigen::VectorXd short_state = vec({0.1939, 0.3879, -0.2039, -0.0152});
+  struct Case {
+    const char* label;
+    std::optional<Eigen::VectorXd> state;
+    std::optional<double> period;
+    double expected_theta;
+  };
+  for (const Case& c : {Case{"short state and period", short_state, 3.1, 0.19393736960624},
+                        Case{"short period", std::nullopt, 3.1, 0.19393736960624},
+                        Case{"long period", std::nullopt, 3.88, 0.20031090049483},
+                        Case{"short state", short_state, std::nullopt, 0.19393736960624},
+                        Case{"long state", long_gait(), std::nullopt, 0.20031090049483}}) {
+    ShootingOptions options;
+    options.reference.state = c.state;
+    options.reference.period = c.period;
+    const auto r = solve_gait_multiple_shooting(*builtin("simplest"), midway, 3.5, vec({0.009}),
+                                                options, IntegratorOptions{});
+    ASSERT_TRUE(r.converged()) << c.label << ": " << r.message;
+    EXPECT_NEAR(r.x[0], c.expected_theta, 1e-8) << c.label;
+    EXPECT_NE(r.message.find("reference stage: Solve_Succeeded"), std::string::npos) << r.message;
+  }
 }
 
 TEST(Shooting, InvalidOptionsAreInvalidInput) {

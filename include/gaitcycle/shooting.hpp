@@ -43,15 +43,18 @@ class MultipleShootingProblem {
  public:
   using Reference = ShootingReference;
 
+  /// With `guards` false the guard rows are left out: K degrees of freedom remain (the
+  /// phase durations of closed flow-then-reset orbits), for the objective to choose from.
   MultipleShootingProblem(const HybridModel& model, Eigen::VectorXd params, int segments,
                           IntegratorOptions integrator, double min_phase_duration,
-                          double max_phase_duration, Reference reference = {});
+                          double max_phase_duration, Reference reference = {},
+                          bool guards = true);
 
   int phases() const { return phases_; }
   int segments() const { return segments_; }
   int state_dim() const { return n_; }
   int variable_count() const { return phases_ * (segments_ * n_ + 1); }
-  int constraint_count() const { return variable_count(); }
+  int constraint_count() const { return variable_count() - (guards_ ? 0 : phases_); }
   int state_index(int phase, int segment) const { return (phase * segments_ + segment) * n_; }
   int duration_index(int phase) const { return phases_ * segments_ * n_ + phase; }
 
@@ -85,6 +88,7 @@ class MultipleShootingProblem {
   IntegratorOptions integrator_;
   double min_duration_, max_duration_;
   Reference reference_;
+  bool guards_;
   std::vector<int> rows_, cols_;
   std::vector<int> slots_;  ///< value slot of every entry evaluate() emits, in order
 };
