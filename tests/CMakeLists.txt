@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(gaitcycle_tests
   test_model_jacobians.cpp
   test_walker_physics.cpp
+  test_paper_appendix.cpp
+  test_feet_physics.cpp
   test_simulation_events.cpp
   test_step_map.cpp
   test_fixed_points.cpp

@@ -178,9 +178,13 @@ TEST(Cli, ModelsListsParameters) {
   const CliRun r = run("models --json");
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 2u);
+  ASSERT_EQ(j.size(), 4u);
   EXPECT_EQ(j[0]["name"], "compass");
   EXPECT_EQ(j[0]["params"][1]["name"], "beta");
+  EXPECT_EQ(j[1]["name"], "curved");
+  EXPECT_EQ(j[1]["params"][3]["name"], "r");
+  EXPECT_EQ(j[2]["name"], "flat");
+  EXPECT_EQ(j[2]["phase_names"].size(), 2u);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ class StepMapJacobian : public ::testing::TestWithParam<ModelCase> {};
 Eigen::VectorXd section_start(const ModelCase& c) {
   // A state on (or near) the post-impact section, where a step of every model starts.
   if (c.label == "rimless_wheel") return vec({c.p[0] - c.p[1], 0.36});
-  if (c.label == "compass_goswami") return vec({0.27, 0.54, -0.349, -0.228});
+  if (c.label == "compass_goswami" || c.label == "curved") return vec({0.27, 0.54, -0.349, -0.228});
   if (c.label == "compass_heavy_legs") return vec({0.17, 0.34, -0.35, -0.07});
   return vec({0.2, 0.4, -0.2, -0.0158});
 }

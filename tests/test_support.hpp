@@ -91,6 +91,10 @@ inline std::vector<ModelCase> model_cases() {
        vec({0.03, 2.0, 0.3})},
       {"compass_beta0_a0", registry.create("compass"), vec({0.19, 0.35, -0.21, -0.03}),
        vec({0.009, 0.0, 0.0})},
+      {"curved", registry.create("curved"), vec({0.25, 0.5, -0.35, -0.2}),
+       vec({0.0523598775598299, 0.5, 0.5, 0.05})},
+      {"flat", registry.create("flat"), vec({0.2, 0.4, -0.3, -0.05}),
+       vec({0.03, 0.5, 0.5, 0.05, 0.08})},
       {"rimless_wheel", std::make_shared<rimless::RimlessWheelModel>(), vec({0.1, 0.4}),
        vec({0.08, M_PI / 8})},
   };

@@ -16,12 +16,14 @@
 // The phi row involves the swing leg only, so dividing it by beta keeps the system regular
 // as beta -> 0 (Garcia's simplest walker) instead of degenerating to 0 = 0.
 //
-// Impact (plastic, no slip, the trailing foot leaves without impulse), in the same scaling:
+// Impact (plastic, no slip, the contact being left gives no impulse), in the same scaling:
 //   angular momentum of the whole walker about the new contact point is conserved;
-//   angular momentum of the trailing leg about the hip is conserved (divided by beta).
-// Legs swap: theta+ = psi-, psi+ = theta-, i.e. theta+ = theta- - phi-, phi+ = -phi-.
+//   angular momentum of the leg free of the ground afterwards about the hip is conserved
+//   (divided by beta). At heel strike the legs swap: theta+ = psi-, psi+ = theta-, i.e.
+//   theta+ = theta- - phi-, phi+ = -phi-.
 //
-// The foot component supplies the stance contact geometry (see point_foot.hpp).
+// A foot component supplies the stance contact geometry (point_foot.hpp, arc_foot.hpp,
+// flat_foot.hpp): the hip's position as a function of theta and where a leg touches.
 
 #include <Eigen/Core>
 
@@ -88,8 +90,17 @@ Eigen::Matrix<T, 4, 1> biped_flow(const Eigen::Matrix<T, 4, 1>& x, const P& p) {
   return dx;
 }
 
-/// Post-impact state from the pre-impact state (legs swap, momenta conserved).
-template <class Foot, class T, class P>
+/// Post-impact state of a plastic, non-slipping impact at a new ground contact.
+///
+/// Before the impact the stance leg rolls or pivots as PreFoot says; after it, the leg in
+/// contact follows PostFoot. With kSwapLegs (heel strike of the swing foot) the legs swap:
+/// theta+ = psi-, phi+ = -phi-, and the landing point is the swing foot's PostFoot contact.
+/// Without (support transfer on the stance foot, e.g. heel to toe) the angles stay and the
+/// new contact is the stance foot's PostFoot contact. Conserved (impulse at the new contact
+/// only; the contact being left gives none): the angular momentum of the whole walker about
+/// the new contact, and that of the leg not in contact afterwards about the hip (per unit
+/// leg mass, so that beta may be 0).
+template <class PreFoot, class PostFoot, bool kSwapLegs, class T, class P>
 Eigen::Matrix<T, 4, 1> biped_impact(const Eigen::Matrix<T, 4, 1>& x, const P& p) {
   const T beta = p[BipedParams::kBeta];
   const T b = 1.0 - p[BipedParams::kA];
@@ -97,24 +108,26 @@ Eigen::Matrix<T, 4, 1> biped_impact(const Eigen::Matrix<T, 4, 1>& x, const P& p)
   const T psi = theta - phi;
 
   // Before: positions relative to the hip, absolute velocities.
-  const Vec2<T> contact = -Foot::hip_from_contact(psi, p);  // the swing foot lands here
-  const auto pre = mass_kinematics<Foot>(theta, phi, theta_d, phi_d, p);
+  const auto pre = mass_kinematics<PreFoot>(theta, phi, theta_d, phi_d, p);
   const Vec2<T> v_hip = pre.J_hip * theta_d;
   const Vec2<T> v_st = pre.J_st * theta_d;
   const Vec2<T> v_sw = pre.J_sw_theta * theta_d + pre.J_sw_phi * phi_d;
   const Vec2<T> r_st = -b * leg_direction(theta);
   const Vec2<T> r_sw = -b * leg_direction(psi);
+  const Vec2<T> contact = -PostFoot::hip_from_contact(kSwapLegs ? psi : theta, p);
   const T L_contact = cross(Vec2<T>(-contact), v_hip) +
                       beta * (cross(Vec2<T>(r_st - contact), v_st) +
                               cross(Vec2<T>(r_sw - contact), v_sw));
-  const T L_trailing = cross(r_st, v_st);  // about the hip, divided by beta
+  // The leg free of the ground afterwards: the trailing leg, or the swing leg.
+  const T L_free = kSwapLegs ? cross(r_st, v_st) : cross(r_sw, v_sw);
 
-  // After: theta+ = psi-, phi+ = -phi-; the same momenta are linear in the new rates.
-  const T theta_p = psi, phi_p = -phi;
+  // After: the same momenta are linear in the new rates.
+  const T theta_p = kSwapLegs ? psi : theta;
+  const T phi_p = kSwapLegs ? T(-phi) : phi;
   const T psi_p = theta_p - phi_p;
-  const Vec2<T> contact_p = -Foot::hip_from_contact(theta_p, p);
+  const Vec2<T> contact_p = -PostFoot::hip_from_contact(theta_p, p);
   const T zero(0.0);
-  const auto post = mass_kinematics<Foot>(theta_p, phi_p, zero, zero, p);
+  const auto post = mass_kinematics<PostFoot>(theta_p, phi_p, zero, zero, p);
   const Vec2<T> r_st_p = -b * leg_direction(theta_p);
   const Vec2<T> r_sw_p = -b * leg_direction(psi_p);
   // Coefficients of theta_d+ and phi_d+ in each momentum.
@@ -126,8 +139,8 @@ Eigen::Matrix<T, 4, 1> biped_impact(const Eigen::Matrix<T, 4, 1>& x, const P& p)
   const T c22 = cross(r_sw_p, post.J_sw_phi);
   const T det = c11 * c22 - c12 * c21;
   Eigen::Matrix<T, 4, 1> xp;
-  xp << theta_p, phi_p, (L_contact * c22 - c12 * L_trailing) / det,
-      (c11 * L_trailing - c21 * L_contact) / det;
+  xp << theta_p, phi_p, (L_contact * c22 - c12 * L_free) / det,
+      (c11 * L_free - c21 * L_contact) / det;
   return xp;
 }
 

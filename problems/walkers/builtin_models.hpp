@@ -5,7 +5,7 @@
 
 namespace gaitcycle::walkers {
 
-/// Adds "simplest" and "compass" to `registry`.
+/// Adds "simplest", "compass", "curved" and "flat" to `registry`.
 void register_builtin_models(ModelRegistry& registry);
 
 /// A registry holding just the built-in walkers.

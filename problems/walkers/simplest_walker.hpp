@@ -12,7 +12,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "compass_walker.hpp"
+#include "biped_common.hpp"
+#include "gaitcycle/hybrid_model.hpp"
 
 namespace gaitcycle::walkers {
 

@@ -1,0 +1,71 @@
+#pragma once
+// `flat`: flat feet (heel c behind, toe d ahead of the ankle), parameters gamma, beta, a,
+// c, d. One step has two phases:
+//   phase 0 "heel": the stance foot pivots on its heel until it lies flat (theta = 0; the
+//           toe strikes: angles unchanged, rates reset by an impact at the toe);
+//   phase 1 "toe":  it pivots on its toe until the swing foot's heel strikes the slope
+//           (legs swap; the new stance foot pivots on its heel).
+// The heel-strike guard is the swing heel's height (flat_foot.hpp); for c = d it vanishes
+// on phi = 2 theta, like the point foot's.
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "biped_common.hpp"
+#include "biped_dynamics.hpp"
+#include "flat_foot.hpp"
+
+namespace gaitcycle::walkers {
+
+struct FlatWalker {
+  static constexpr int kStateDim = 4;
+  static constexpr int kParamDim = BipedParams::kCount + 2;
+  static constexpr int kHeelPhase = 0;
+  static constexpr int kToePhase = 1;
+  template <class T>
+  using State = Eigen::Matrix<T, kStateDim, 1>;
+  template <class T>
+  using Params = Eigen::Matrix<T, kParamDim, 1>;
+
+  static ModelInfo info() {
+    ModelInfo info;
+    info.name = "flat";
+    info.description = "flat feet pivoting on heel, then toe (c = d = 0: compass)";
+    info.state_names = biped_state_names();
+    info.phase_names = {"heel", "toe"};
+    set_biped_state_bounds(info);
+    info.parameters = biped_parameters(0.001, 0.0, 0.0);
+    info.parameters.push_back(foot_parameter("c", "heel behind the ankle / leg length", 1e-4));
+    info.parameters.push_back(foot_parameter("d", "toe ahead of the ankle / leg length", 1e-4));
+    return info;
+  }
+
+  template <class T>
+  static State<T> flow(int phase, const State<T>& x, const Params<T>& p) {
+    return phase == kHeelPhase ? biped_flow<HeelPivot>(x, p) : biped_flow<ToePivot>(x, p);
+  }
+  template <class T>
+  static T guard(int phase, const State<T>& x, const Params<T>& p) {
+    return phase == kHeelPhase ? x[0] : swing_heel_height(x[0], x[1], p);
+  }
+  static GuardDirection guard_direction(int) { return GuardDirection::kDecreasing; }
+  /// Toe strike whenever the foot comes flat. Heel strike once the swing foot is ahead
+  /// (phi < 0) and the legs are nearer the symmetric pose (psi = -theta) than parallel
+  /// (psi = theta): with soles the scuff's zero of the heel height moves off phi = 0 (to
+  /// phi = -2d for c = d) and would otherwise pass as a heel strike.
+  static bool event_admissible(int phase, const State<double>& x, const Params<double>&) {
+    if (phase == kHeelPhase) return true;
+    const double phi = x[1], symmetric_gap = std::abs(2.0 * x[0] - phi);
+    return phi < 0.0 && symmetric_gap < std::abs(phi);
+  }
+  template <class T>
+  static State<T> reset(int phase, const State<T>& x, const Params<T>& p) {
+    return phase == kHeelPhase ? biped_impact<HeelPivot, ToePivot, false>(x, p)
+                               : biped_impact<ToePivot, HeelPivot, true>(x, p);
+  }
+  static FallKind check_fall(int, const State<double>& x, const Params<double>&) {
+    return stance_leg_fall(x[0]);
+  }
+};
+
+}  // namespace gaitcycle::walkers
