@@ -11,6 +11,7 @@ add_executable(gaitcycle_tests
   test_fixed_points.cpp
   test_problem_file.cpp
   test_shooting.cpp
+  test_table_one.cpp
   test_cli.cpp
 )
 target_include_directories(gaitcycle_tests PRIVATE
