@@ -25,6 +25,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Core library: model-agnostic (hybrid model interface, simulation, step map, solvers).
 add_library(gaitcycle
   src/format.cpp
+  src/option_checks.cpp
   src/parameters.cpp
   src/model_registry.cpp
   src/phase_integrator.cpp

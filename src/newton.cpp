@@ -6,19 +6,14 @@
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "option_checks.hpp"
 
 namespace gaitcycle {
 
 void NewtonOptions::validate() const {
-  if (max_iterations < 1)
-    throw InvalidInput("newton option 'max_iterations' = " + std::to_string(max_iterations) +
-                       ": must be an integer >= 1");
-  if (!(std::isfinite(tolerance) && tolerance > 0.0))
-    throw InvalidInput("newton option 'tolerance' = " + format_number(tolerance) +
-                       ": must be a finite number > 0");
-  if (max_halvings < 0)
-    throw InvalidInput("newton option 'max_halvings' = " + std::to_string(max_halvings) +
-                       ": must be an integer >= 0");
+  require_integer_in("newton", "max_iterations", max_iterations, 1, 100000);
+  require_positive("newton", "tolerance", tolerance);
+  require_integer_in("newton", "max_halvings", max_halvings, 0, 60);
 }
 
 const char* to_string(SolveStatus status) {

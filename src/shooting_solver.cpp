@@ -9,6 +9,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
+#include "option_checks.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -245,21 +246,13 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
 }  // namespace
 
 void ShootingOptions::validate() const {
-  if (segments < 1 || segments > 1000)
-    throw InvalidInput("shooting option 'segments' = " + std::to_string(segments) +
-                       ": must be an integer in [1, 1000]");
-  if (!(std::isfinite(min_phase_duration) && min_phase_duration > 0))
-    throw InvalidInput("shooting option 'min_phase_duration' = " + format_number(min_phase_duration) +
-                       ": must be a finite number > 0");
-  if (!(std::isfinite(max_phase_duration) && max_phase_duration >= 0))
-    throw InvalidInput("shooting option 'max_phase_duration' = " + format_number(max_phase_duration) +
-                       ": must be a finite number >= 0 (0: the integrator's max_phase_time)");
-  if (!(std::isfinite(verify_tolerance) && verify_tolerance > 0))
-    throw InvalidInput("shooting option 'verify_tolerance' = " + format_number(verify_tolerance) +
-                       ": must be a finite number > 0");
-  if (!(std::isfinite(reference.weight) && reference.weight > 0))
-    throw InvalidInput("shooting option 'reference.weight' = " + format_number(reference.weight) +
-                       ": must be a finite number > 0");
+  constexpr const char* kGroup = "shooting";
+  require_integer_in(kGroup, "segments", segments, 1, 1000);
+  require_positive(kGroup, "min_phase_duration", min_phase_duration);
+  require_non_negative(kGroup, "max_phase_duration", max_phase_duration,
+                       "0: the integrator's max_phase_time");
+  require_positive(kGroup, "verify_tolerance", verify_tolerance);
+  require_positive(kGroup, "reference.weight", reference.weight);
 }
 
 const char* to_string(ShootingStatus status) {

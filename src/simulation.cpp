@@ -5,27 +5,19 @@
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "option_checks.hpp"
 #include "phase_integrator.hpp"
 
 namespace gaitcycle {
 
 void IntegratorOptions::validate() const {
-  auto positive = [](const char* field, double v) {
-    if (!(std::isfinite(v) && v > 0.0))
-      throw InvalidInput(std::string("integrator option '") + field + "' = " + format_number(v) +
-                         ": must be a finite number > 0");
-  };
-  auto non_negative = [](const char* field, double v) {
-    if (!(std::isfinite(v) && v >= 0.0))
-      throw InvalidInput(std::string("integrator option '") + field + "' = " + format_number(v) +
-                         ": must be a finite number >= 0");
-  };
-  positive("abs_tol", abs_tol);
-  positive("rel_tol", rel_tol);
-  positive("max_phase_time", max_phase_time);
-  positive("initial_dt", initial_dt);
-  non_negative("max_dt", max_dt);
-  non_negative("output_dt", output_dt);
+  constexpr const char* kGroup = "integrator";
+  require_positive(kGroup, "abs_tol", abs_tol);
+  require_positive(kGroup, "rel_tol", rel_tol);
+  require_positive(kGroup, "max_phase_time", max_phase_time);
+  require_positive(kGroup, "initial_dt", initial_dt);
+  require_non_negative(kGroup, "max_dt", max_dt, "0: unbounded");
+  require_non_negative(kGroup, "output_dt", output_dt, "0: every integrator step");
 }
 
 const char* to_string(StepStatus status) {
