@@ -35,13 +35,15 @@ add_library(gaitcycle
   src/problem.cpp
   src/multiple_shooting_problem.cpp
   src/shooting_solver.cpp
+  src/gait_search.cpp
+  src/ivp_warm_start.cpp
 )
 target_include_directories(gaitcycle
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gaitcycle
   PUBLIC Eigen3::Eigen
-  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::IPOPT)
+  PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::IPOPT NLopt::nlopt)
 
 # The walkers that ship with gaitcycle, built on the public interface only.
 add_library(gaitcycle_walkers problems/walkers/builtin_models.cpp)

@@ -5,3 +5,6 @@ target_link_libraries(bench_step PRIVATE gaitcycle gaitcycle_walkers benchmark::
 
 add_executable(bench_fixed_point bench_fixed_point.cpp)
 target_link_libraries(bench_fixed_point PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
+
+add_executable(bench_gait_search bench_gait_search.cpp)
+target_link_libraries(bench_gait_search PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)

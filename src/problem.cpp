@@ -110,7 +110,7 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
   }
   const Fields top(doc, "", source);
   top.only({"description", "model", "params", "guess", "integrator", "newton", "shooting",
-            "ipopt"});
+            "ipopt", "search", "ivp"});
   if (!top.has("model")) top.fail("model", "is missing (accepted: a registered model name)");
 
   Problem problem;
@@ -203,6 +203,54 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
     }
   }
   validate_in_file(problem.shooting, source);
+
+  if (top.has("search")) {
+    const Fields f = top.child("search");
+    f.only({"lower", "upper", "algorithm", "starts", "local_evaluations", "global_evaluations",
+            "seed", "candidate_defect", "duplicate_tolerance"});
+    SearchOptions& o = problem.search;
+    auto box = [&](const char* key) {
+      const Eigen::VectorXd v = state_array(f, key, info.state_dim());
+      return std::vector<double>(v.data(), v.data() + v.size());
+    };
+    if (f.has("lower")) o.lower = box("lower");
+    if (f.has("upper")) o.upper = box("upper");
+    if (f.has("algorithm")) {
+      try {
+        o.algorithm = parse_search_algorithm(f.text("algorithm"));
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(source + ": 'search.algorithm': " + e.what());
+      }
+    }
+    o.starts = f.integer("starts", o.starts);
+    o.local_evaluations = f.integer("local_evaluations", o.local_evaluations);
+    o.global_evaluations = f.integer("global_evaluations", o.global_evaluations);
+    const int seed = f.integer("seed", static_cast<int>(o.seed));
+    if (seed < 0) f.fail(f.name("seed"), "= " + std::to_string(seed) + ": must be an integer >= 0");
+    o.seed = static_cast<unsigned>(seed);
+    o.candidate_defect = f.number("candidate_defect", o.candidate_defect);
+    o.duplicate_tolerance = f.number("duplicate_tolerance", o.duplicate_tolerance);
+    if (o.lower.empty() != o.upper.empty())
+      f.fail(f.name(o.lower.empty() ? "lower" : "upper"), "is missing: give both or neither");
+  }
+  try {
+    problem.search.validate(info.state_dim());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(source + ": " + e.what());
+  }
+
+  if (top.has("ivp")) {
+    const Fields f = top.child("ivp");
+    f.only({"start", "events", "period"});
+    IvpOptions& o = problem.ivp;
+    if (f.has("start")) {
+      const Eigen::VectorXd v = state_array(f, "start", info.state_dim());
+      o.start.assign(v.data(), v.data() + v.size());
+    }
+    o.events = f.integer("events", o.events);
+    o.period = f.number("period", o.period);
+  }
+  validate_in_file(problem.ivp, source);
   return problem;
 }
 

@@ -12,6 +12,7 @@ add_executable(gaitcycle_tests
   test_problem_file.cpp
   test_shooting.cpp
   test_table_one.cpp
+  test_gait_search.cpp
   test_cli.cpp
 )
 target_include_directories(gaitcycle_tests PRIVATE

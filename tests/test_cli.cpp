@@ -82,6 +82,35 @@ TEST(Cli, NewtonAndIpoptAgree) {
     EXPECT_NEAR(ja["fixed_point"][i].get<double>(), jb["fixed_point"][i].get<double>(), 1e-9);
 }
 
+TEST(Cli, FindAllWithoutAGuess) {
+  const std::string file = temp_path("no_guess.json");
+  std::ofstream(file) << R"({"model": "simplest", "params": {"gamma": 0.009}})";
+  const CliRun r = run("find " + file + " --all --seed 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["gaits"].size(), 2u);
+  EXPECT_LT(j["gaits"][0]["period"].get<double>(), j["gaits"][1]["period"].get<double>());
+  EXPECT_FALSE(j["gaits"][0]["stable"].get<bool>());
+  EXPECT_TRUE(j["gaits"][1]["stable"].get<bool>());
+  EXPECT_NEAR(j["gaits"][1]["fixed_point"][0].get<double>(), 0.20031090049483, 1e-8);
+  EXPECT_EQ(j["warm_start"]["name"], "search");
+  EXPECT_EQ(j["warm_start"]["seed"], 3);
+  EXPECT_GT(j["warm_start"]["seconds"].get<double>(), 0.0);
+  // Without --all and without a guess: the search, and its most stable gait.
+  const CliRun one = run("find " + file + " --json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_TRUE(nlohmann::json::parse(one.out)["stable"].get<bool>());
+  // The paper's route.
+  const CliRun ivp = run("find " + file + " --warm-start ivp --json");
+  ASSERT_EQ(ivp.exit_code, 0) << ivp.err;
+  EXPECT_EQ(nlohmann::json::parse(ivp.out)["warm_start"]["events"], 50);
+  // Uphill: none, with the statistics.
+  const CliRun uphill = run("find " + file + " --all --set gamma=-0.01");
+  EXPECT_EQ(uphill.exit_code, 1);
+  EXPECT_EQ(uphill.out, "");
+  EXPECT_NE(uphill.err.find("no period-one gait found: 48 local searches"), std::string::npos) << uphill.err;
+}
+
 TEST(Cli, UnconvergedIpoptIsNoGait) {
   const std::string file = temp_path("one_iteration.json");
   std::ofstream(file) << R"({"model": "simplest", "guess": {"state": [0.24, 0.48, -0.24, -0.019],
@@ -153,6 +182,10 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   expect_error("find", 2, "problem");
   expect_error("simulate " + p + " --steps 0", 2, "--steps 0: must be an integer >= 1");
   expect_error("find " + p + " --solver bvp4c", 2, "--solver 'bvp4c': accepted: ipopt, newton");
+  expect_error("find " + p + " --warm-start magic", 2, "--warm-start 'magic': accepted: guess, ivp, search");
+  expect_error("find " + p + " --all --warm-start ivp", 2, "--all finds every gait with --warm-start search");
+  expect_error("find " + p + " --all --solver newton", 2, "polishes its candidates with ipopt");
+  expect_error("find " + p + " --seed -5", 2, "--seed -5: must be an integer >= 0");
   expect_error("find " + p + " --segments 0", 2, "--segments 0: must be an integer >= 1");
   const std::string bad_option = temp_path("bad_option.json");
   std::ofstream(bad_option) << R"({"model": "simplest", "guess": {"state": [0.2, 0.4, -0.2, -0.016],

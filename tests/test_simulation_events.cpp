@@ -66,7 +66,13 @@ struct DipModel {
   template <class T> using State = Eigen::Matrix<T, 1, 1>;
   template <class T> using Params = Eigen::Matrix<T, 1, 1>;
   static ModelInfo info() {
-    return {"dip", "guard that dips through zero", {"x"}, {"only"}, {{"eps", "depth", 1e-8}}, {}, {}};
+    ModelInfo info;
+    info.name = "dip";
+    info.description = "guard that dips through zero";
+    info.state_names = {"x"};
+    info.phase_names = {"only"};
+    info.parameters = {{"eps", "depth", 1e-8}};
+    return info;
   }
   template <class T> static State<T> flow(int, const State<T>&, const Params<T>&) {
     return State<T>(T(1.0));
@@ -130,7 +136,10 @@ TEST(SimulationEvents, NoEventWithinMaxPhaseTime) {
 
 struct BlowUpModel : DipModel {
   static ModelInfo info() {
-    return {"blow_up", "x' = x^2", {"x"}, {"only"}, {{"unused", "", 0.0}}, {}, {}};
+    ModelInfo info = DipModel::info();
+    info.name = "blow_up";
+    info.description = "x' = x^2";
+    return info;
   }
   template <class T> static State<T> flow(int, const State<T>& x, const Params<T>&) {
     return State<T>(x[0] * x[0]);

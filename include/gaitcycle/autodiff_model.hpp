@@ -13,15 +13,35 @@
 //   static GuardDirection guard_direction(int phase);
 //   static bool event_admissible(int phase, const State<double>&, const Params<double>&);
 //   static FallKind check_fall(int phase, const State<double>&, const Params<double>&);
+// and optionally
+//   template <class T> static T warm_start_guard(int phase, const State<T>&, const Params<T>&);
+//   static State<double> warm_start_reset(int phase, const State<double>&, const Params<double>&);
 // where State<T> = Eigen::Matrix<T, kStateDim, 1> and Params<T> = Eigen::Matrix<T, kParamDim, 1>.
 // See examples/rimless_wheel.cpp for a complete user-defined walker.
 
 #include <Eigen/Core>
+#include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "gaitcycle/hybrid_model.hpp"
 
 namespace gaitcycle {
+
+template <class W, class = void>
+struct HasWarmStartGuard : std::false_type {};
+template <class W>
+struct HasWarmStartGuard<W, std::void_t<decltype(W::template warm_start_guard<double>(
+                                0, std::declval<const Eigen::Matrix<double, W::kStateDim, 1>&>(),
+                                std::declval<const Eigen::Matrix<double, W::kParamDim, 1>&>()))>>
+    : std::true_type {};
+
+template <class W, class = void>
+struct HasWarmStartReset : std::false_type {};
+template <class W>
+struct HasWarmStartReset<W, std::void_t<decltype(W::warm_start_reset(
+                                0, std::declval<const Eigen::Matrix<double, W::kStateDim, 1>&>(),
+                                std::declval<const Eigen::Matrix<double, W::kParamDim, 1>&>()))>>
+    : std::true_type {};
 
 template <class Walker>
 class AutoDiffModel final : public HybridModel {
@@ -88,6 +108,40 @@ class AutoDiffModel final : public HybridModel {
 
   FallKind check_fall(int phase, const double* x, const double* p) const override {
     return Walker::check_fall(phase, AsState(x), AsParams(p));
+  }
+
+  /// Forwards Walker::warm_start_guard(phase, x, p) if the walker defines one.
+  bool warm_start_guard(int phase, const double* x, const double* p, double* value,
+                        double* dgdx) const override {
+    if constexpr (HasWarmStartGuard<Walker>::value) {
+      if (!dgdx) {
+        *value = Walker::warm_start_guard(phase, AsState(x), AsParams(p));
+        return true;
+      }
+      using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+      State<AD> xs;
+      Params<AD> ps;
+      Seed(x, p, xs, ps);
+      const AD g = Walker::warm_start_guard(phase, xs, ps);
+      *value = g.value();
+      for (int i = 0; i < N; ++i) dgdx[i] = g.derivatives()[i];
+      return true;
+    } else {
+      (void)phase, (void)x, (void)p, (void)value, (void)dgdx;
+      return false;
+    }
+  }
+
+  /// Forwards Walker::warm_start_reset(phase, x, p) if the walker defines one.
+  bool warm_start_reset(int phase, const double* x, const double* p, double* xplus) const override {
+    if constexpr (HasWarmStartReset<Walker>::value) {
+      Eigen::Map<State<double>> out(xplus);
+      out = Walker::warm_start_reset(phase, AsState(x), AsParams(p));
+      return true;
+    } else {
+      (void)phase, (void)x, (void)p, (void)xplus;
+      return false;
+    }
   }
 
  private:

@@ -41,6 +41,10 @@ struct ModelInfo {
   /// Optional bounds on the state (size n each, or empty for none) that keep solvers in
   /// the physical region, e.g. the stance leg above the slope.
   std::vector<double> state_lower, state_upper;
+  /// Default box (size n each, or empty) in which the global search looks for gaits.
+  std::vector<double> search_lower, search_upper;
+  /// Start of the paper's IVP warm start (size n, or empty if the model has none).
+  std::vector<double> ivp_start;
   int state_dim() const { return static_cast<int>(state_names.size()); }
   int phase_count() const { return static_cast<int>(phase_names.size()); }
   int parameter_count() const { return static_cast<int>(parameters.size()); }
@@ -72,6 +76,22 @@ class HybridModel {
 
   /// Whether the walker has fallen at state x during the phase.
   virtual FallKind check_fall(int phase, const double* x, const double* p) const = 0;
+
+  /// Optional: the event of the paper's IVP warm start for the phase, a function whose
+  /// every zero (decreasing) is an event, e.g. the swing foot's height, scuffs included;
+  /// dgdx[n] optional. Returns false if the model has none.
+  virtual bool warm_start_guard(int phase, const double* x, const double* p, double* value,
+                                double* dgdx) const {
+    (void)phase, (void)x, (void)p, (void)value, (void)dgdx;
+    return false;
+  }
+
+  /// Optional: the jump applied at a warm-start event, e.g. the impact map evaluated on the
+  /// heel-strike section (the paper's Appendix B jump); xplus[n]. Returns false to use reset.
+  virtual bool warm_start_reset(int phase, const double* x, const double* p, double* xplus) const {
+    (void)phase, (void)x, (void)p, (void)xplus;
+    return false;
+  }
 };
 
 }  // namespace gaitcycle

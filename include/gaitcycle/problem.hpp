@@ -14,7 +14,11 @@
 //     "shooting": {"segments": 4, "min_phase_duration": 1e-3, "max_phase_duration": 0,
 //                  "verify_tolerance": 1e-8,
 //                  "reference": {"state": [...], "period": 3.9, "weight": 1}},
-//     "ipopt": {"tol": 1e-10, "max_iter": 200, "print_level": 0, "linear_solver": "mumps"}
+//     "ipopt": {"tol": 1e-12, "max_iter": 200, "print_level": 0, "linear_solver": "mumps"},
+//     "search": {"lower": [...], "upper": [...], "algorithm": "multistart-bobyqa",
+//                "starts": 48, "local_evaluations": 200, "global_evaluations": 4000,
+//                "seed": 1, "candidate_defect": 0.02, "duplicate_tolerance": 1e-6},
+//     "ivp": {"start": [0.01, 0.02, -0.01, 0], "events": 50, "period": 3.14159}
 //   }
 // "ipopt" passes any Ipopt option through by name (integer, number or string values).
 
@@ -26,7 +30,9 @@
 
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/model_registry.hpp"
+#include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/newton.hpp"
+#include "gaitcycle/warm_start.hpp"
 #include "gaitcycle/shooting.hpp"
 #include "gaitcycle/simulation.hpp"
 
@@ -42,6 +48,8 @@ struct Problem {
   IntegratorOptions integrator;
   NewtonOptions newton;
   ShootingOptions shooting;  ///< includes the "ipopt" pass-through options
+  SearchOptions search;      ///< the global search (--warm-start search, --all)
+  IvpOptions ivp;            ///< the paper's IVP warm start (--warm-start ivp)
 };
 
 /// Parameter overrides (e.g. from `--set NAME=VALUE`), applied after the file's values.

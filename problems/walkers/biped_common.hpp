@@ -29,6 +29,28 @@ inline void set_biped_state_bounds(ModelInfo& info) {
   const double inf = std::numeric_limits<double>::infinity();
   info.state_lower = {-M_PI / 2, -M_PI, -inf, -inf};
   info.state_upper = {M_PI / 2, M_PI, inf, inf};
+  // Post-impact states of walking gaits: the stance leg leaning back and rotating forward,
+  // phi = 2 theta on the section, the swing leg's rate of either sign.
+  info.search_lower = {0.02, 0.04, -1.0, -0.6};
+  info.search_upper = {0.5, 1.0, -0.02, 0.6};
+  // The paper's Appendix B starting state for its IVP warm start.
+  info.ivp_start = {0.01, 0.02, -0.01, 0.0};
+}
+
+/// The state moved onto the heel-strike section (phi = 2 theta), angles and rates kept:
+/// where the paper's Appendix B jump evaluates the impact at every warm-start event.
+template <class State>
+State on_heel_strike_section(State x) {
+  x[1] = 2.0 * x[0];
+  return x;
+}
+
+/// Swing-foot height of a leg pair whose feet are arcs of radius r about points 1 - r from
+/// the hip (r = 0: point feet), scuffs included: the paper's eq. (10) event.
+template <class T>
+T swing_foot_height(const T& theta, const T& phi, const T& r) {
+  using std::cos;
+  return (1.0 - r) * (cos(theta) - cos(theta - phi));
 }
 
 /// Accepted slope range of the walkers (uphill allowed: no gait exists there).

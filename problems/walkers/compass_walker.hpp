@@ -52,6 +52,15 @@ struct SwingBiped {
   static FallKind check_fall(int, const State<double>& x, const Params<double>&) {
     return stance_leg_fall(x[0]);
   }
+  /// The paper's IVP event: the swing foot's height, every zero counted (scuffs too).
+  template <class T>
+  static T warm_start_guard(int, const State<T>& x, const Params<T>& p) {
+    return swing_foot_height(x[0], x[1], Description::kFootParams ? T(p[kParamDim - 1]) : T(0.0));
+  }
+  /// The paper's jump at a warm-start event: the impact map on the heel-strike section.
+  static State<double> warm_start_reset(int phase, const State<double>& x, const Params<double>& p) {
+    return reset(phase, on_heel_strike_section(x), p);
+  }
 };
 
 struct CompassDescription {

@@ -66,6 +66,15 @@ struct FlatWalker {
   static FallKind check_fall(int, const State<double>& x, const Params<double>&) {
     return stance_leg_fall(x[0]);
   }
+  /// The paper's IVP events: the toe strike, then the swing heel's height, every zero.
+  template <class T>
+  static T warm_start_guard(int phase, const State<T>& x, const Params<T>& p) {
+    return phase == kHeelPhase ? x[0] : swing_heel_height(x[0], x[1], p);
+  }
+  /// The paper's jump: the toe strike as it is; heel strike on the heel-strike section.
+  static State<double> warm_start_reset(int phase, const State<double>& x, const Params<double>& p) {
+    return reset(phase, phase == kHeelPhase ? x : on_heel_strike_section(x), p);
+  }
 };
 
 }  // namespace gaitcycle::walkers

@@ -66,6 +66,11 @@ struct SimplestWalker {
   static FallKind check_fall(int, const State<double>& x, const Params<double>&) {
     return stance_leg_fall(x[0]);
   }
+  /// The paper's IVP event: the swing foot's height, every zero counted (scuffs too).
+  template <class T>
+  static T warm_start_guard(int, const State<T>& x, const Params<T>&) {
+    return swing_foot_height(x[0], x[1], T(0.0));
+  }
 };
 
 }  // namespace gaitcycle::walkers

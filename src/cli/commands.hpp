@@ -13,6 +13,9 @@ struct FindArgs {
   std::string state;
   std::string solver = "ipopt";
   int segments = -1;  ///< -1: the problem file's (default 4)
+  std::string warm_start;  ///< "", "guess", "ivp" or "search"
+  bool all = false;
+  long seed = -1;  ///< -1: the problem file's (default 1)
   bool json = false;
 };
 int run_find(const FindArgs& args);

@@ -3,9 +3,11 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/shooting.hpp"
 #include "gaitcycle/stability.hpp"
+#include "gaitcycle/warm_start.hpp"
 #include "report.hpp"
 
 namespace gaitcycle::cli {
@@ -37,12 +39,12 @@ double period_guess(const Problem& problem, const Eigen::VectorXd& guess) {
                      "complete a step to estimate it (" + probe.message + ")");
 }
 
-FoundGait solve_ipopt(const Problem& problem, const Eigen::VectorXd& guess, int segments) {
+FoundGait solve_ipopt(const Problem& problem, const Eigen::VectorXd& guess, double period,
+                      int segments) {
   ShootingOptions options = problem.shooting;
   if (segments != -1) options.segments = segments;
-  const ShootingResult r =
-      solve_gait_multiple_shooting(*problem.model, guess, period_guess(problem, guess),
-                                   problem.params, options, problem.integrator);
+  const ShootingResult r = solve_gait_multiple_shooting(*problem.model, guess, period,
+                                                        problem.params, options, problem.integrator);
   FoundGait g;
   g.converged = r.converged();
   g.solver = "ipopt";
@@ -61,6 +63,40 @@ FoundGait solve_ipopt(const Problem& problem, const Eigen::VectorXd& guess, int 
   return g;
 }
 
+FoundGait from_search(const Gait& gait, const SearchResult& search) {
+  FoundGait g;
+  g.converged = true;
+  g.solver = "ipopt";
+  g.status = "converged";
+  g.message = search.message;
+  g.x = gait.x;
+  g.period = gait.period;
+  g.phase_durations = gait.phase_durations;
+  g.residual = gait.residual;
+  g.seconds = search.seconds;
+  g.dP_dx = gait.dP_dx;
+  return g;
+}
+
+// The warm start: what the user asked for, else the guess if there is one, else search.
+std::string choose_warm_start(const FindArgs& args, const Problem& problem) {
+  if (!args.warm_start.empty()) {
+    if (args.warm_start != "guess" && args.warm_start != "ivp" && args.warm_start != "search")
+      throw InvalidInput("--warm-start '" + args.warm_start + "': accepted: guess, ivp, search");
+    if (args.all && args.warm_start != "search")
+      throw InvalidInput("--all finds every gait with --warm-start search, not '" +
+                         args.warm_start + "'");
+    return args.warm_start;
+  }
+  if (args.all) return "search";
+  return (problem.guess_state || !args.state.empty()) ? "guess" : "search";
+}
+
+int no_gait(const Problem& problem, const std::string& what) {
+  std::cerr << "gaitcycle find: no gait: " << problem.source << ": " << what << "\n";
+  return kExitNoGait;
+}
+
 }  // namespace
 
 int run_find(const FindArgs& args) {
@@ -68,22 +104,73 @@ int run_find(const FindArgs& args) {
     throw InvalidInput("--solver '" + args.solver + "': accepted: ipopt, newton");
   if (args.segments != -1 && args.segments < 1)
     throw InvalidInput("--segments " + std::to_string(args.segments) + ": must be an integer >= 1");
-  const Problem problem =
-      load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
-  const Eigen::VectorXd guess = initial_state(problem, args.state);
+  if (args.seed < -1)
+    throw InvalidInput("--seed " + std::to_string(args.seed) + ": must be an integer >= 0");
+  Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
+  if (args.seed >= 0) problem.search.seed = static_cast<unsigned>(args.seed);
+  if (args.segments != -1) problem.shooting.segments = args.segments;
+  const std::string warm_start = choose_warm_start(args, problem);
+  if (warm_start == "search" && args.solver == "newton")
+    throw InvalidInput("--warm-start search polishes its candidates with ipopt; drop --solver newton");
+  const HybridModel& model = *problem.model;
+  nlohmann::ordered_json warm = {{"name", warm_start}};
 
-  const FoundGait gait = args.solver == "newton" ? solve_newton(problem, guess)
-                                                 : solve_ipopt(problem, guess, args.segments);
-  if (!gait.converged) {
-    std::cerr << "gaitcycle find: no gait: " << problem.source << ": " << gait.solver << " "
-              << gait.status << ": " << gait.message << "\n";
-    return kExitNoGait;
+  if (warm_start == "search") {
+    const SearchResult search =
+        find_all_gaits(model, problem.params, problem.search, problem.shooting, problem.integrator);
+    warm.update(search_json(problem, search));
+    if (search.gaits.empty()) return no_gait(problem, search.message);
+    if (args.all) {
+      if (args.json)
+        std::cout << gaits_json(problem, search, warm).dump(2) << "\n";
+      else
+        print_gaits(std::cout, problem, search);
+      return kExitOk;
+    }
+    // One gait: the most stable one (smallest largest multiplier).
+    const Gait* best = &search.gaits.front();
+    for (const Gait& g : search.gaits)
+      if (g.stability.max_abs_multiplier < best->stability.max_abs_multiplier) best = &g;
+    const FoundGait gait = from_search(*best, search);
+    if (args.json) {
+      auto j = gait_json(problem, gait, best->stability);
+      j["warm_start"] = warm;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_gait(std::cout, problem, gait, best->stability);
+      std::cout << "warm start: search (" << search.gaits.size()
+                << " gait(s); this is the most stable; --all lists them)\n";
+    }
+    return kExitOk;
   }
-  const Stability stability = analyze_stability(*problem.model, gait.x, problem.params, gait.dP_dx);
-  if (args.json)
-    std::cout << gait_json(problem, gait, stability).dump(2) << "\n";
-  else
+
+  Eigen::VectorXd guess;
+  double period = 0.0;
+  if (warm_start == "ivp") {
+    const IvpWarmStart ivp = ivp_warm_start(model, problem.params, problem.ivp, problem.integrator);
+    warm.update({{"ok", ivp.ok}, {"message", ivp.message}, {"events", ivp.events},
+                 {"last_cycle", ivp.last_cycle}, {"settling", ivp.settling}});
+    if (!ivp.ok) return no_gait(problem, ivp.message);
+    guess = ivp.state;
+    period = ivp.period;
+  } else {
+    guess = initial_state(problem, args.state);
+  }
+  const FoundGait gait = args.solver == "newton"
+                             ? solve_newton(problem, guess)
+                             : solve_ipopt(problem, guess,
+                                           warm_start == "ivp" ? period : period_guess(problem, guess),
+                                           args.segments);
+  if (!gait.converged) return no_gait(problem, gait.solver + " " + gait.status + ": " + gait.message);
+  const Stability stability = analyze_stability(model, gait.x, problem.params, gait.dP_dx);
+  if (args.json) {
+    auto j = gait_json(problem, gait, stability);
+    j["warm_start"] = warm;
+    std::cout << j.dump(2) << "\n";
+  } else {
     print_gait(std::cout, problem, gait, stability);
+    if (warm_start == "ivp") std::cout << "warm start: " << warm["message"].get<std::string>() << "\n";
+  }
   return kExitOk;
 }
 

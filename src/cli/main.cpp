@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   find_cmd->add_option("--solver", find.solver,
                        "ipopt (multiple shooting, default) or newton (on the step map)");
   find_cmd->add_option("--segments", find.segments, "shooting segments per phase (default 4)");
+  find_cmd->add_option("--warm-start", find.warm_start,
+                       "guess (the problem's guess), ivp (the paper's IVP route) or search "
+                       "(global search); default: guess if there is one, else search");
+  find_cmd->add_flag("--all", find.all, "list every period-one gait the search finds");
+  find_cmd->add_option("--seed", find.seed, "seed of the search (reproducible; default 1)");
   find_cmd->add_flag("--json", find.json, "print one JSON object");
 
   SimulateArgs sim;

@@ -112,6 +112,58 @@ void print_gait(std::ostream& out, const Problem& problem, const FoundGait& fp,
       << " ms; event simulation check: max |P(x) - x| = " << sci(fp.residual) << "\n";
 }
 
+nlohmann::ordered_json search_json(const Problem& problem, const SearchResult& search) {
+  const SearchOptions& o = problem.search;
+  return {{"algorithm", to_string(o.algorithm)},
+          {"seed", o.seed},
+          {"starts", o.starts},
+          {"local_searches", search.local_searches},
+          {"step_evaluations", search.map_evaluations},
+          {"falls", search.falls},
+          {"candidates", search.candidates},
+          {"polished", search.polished},
+          {"polish_failures", search.polish_failures},
+          {"duplicates", search.duplicates},
+          {"seconds", search.seconds},
+          {"message", search.message}};
+}
+
+nlohmann::ordered_json gaits_json(const Problem& problem, const SearchResult& search,
+                                  const nlohmann::ordered_json& warm_start) {
+  nlohmann::ordered_json gaits = nlohmann::ordered_json::array();
+  for (const Gait& g : search.gaits)
+    gaits.push_back({{"fixed_point", vector_json(g.x)},
+                     {"period", g.period},
+                     {"phase_durations", g.phase_durations},
+                     {"eigenvalues", complex_pairs_json(g.stability.multipliers)},
+                     {"section_eigenvalues", complex_pairs_json(g.stability.section_multipliers)},
+                     {"max_abs_eigenvalue", g.stability.max_abs_multiplier},
+                     {"stable", g.stability.stable},
+                     {"residual", g.residual}});
+  return {{"model", problem.model->info().name},
+          {"params", params_json(problem)},
+          {"state_names", problem.model->info().state_names},
+          {"gaits", gaits},
+          {"warm_start", warm_start}};
+}
+
+void print_gaits(std::ostream& out, const Problem& problem, const SearchResult& search) {
+  out << problem.model->info().name << " (" << params_text(problem) << ")\n";
+  out << search.gaits.size() << " period-one gait(s), by period:\n";
+  const auto& names = problem.model->info().state_names;
+  out << "  period        ";
+  for (const auto& n : names) out << n << std::string(n.size() < 15 ? 15 - n.size() : 1, ' ');
+  out << "max|mult|  stable\n";
+  for (const Gait& g : search.gaits) {
+    out << "  " << fixed(g.period, 8);
+    for (Eigen::Index i = 0; i < g.x.size(); ++i) out << " " << fixed(g.x[i], 10);
+    out << "  " << fixed(g.stability.max_abs_multiplier, 5) << "  "
+        << (g.stability.stable ? "yes" : "no") << "\n";
+  }
+  out << "search: " << to_string(problem.search.algorithm) << ", seed " << problem.search.seed
+      << ", " << fixed(search.seconds, 3) << " s; " << search.message << "\n";
+}
+
 nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const Event& e : walk.events)

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "found_gait.hpp"
+#include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/problem.hpp"
 #include "gaitcycle/simulation.hpp"
 #include "gaitcycle/stability.hpp"
@@ -18,6 +19,12 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& gait,
                                  const Stability& stability);
 void print_gait(std::ostream& out, const Problem& problem, const FoundGait& gait,
                 const Stability& stability);
+
+/// The search's statistics, and the list of its gaits.
+nlohmann::ordered_json search_json(const Problem& problem, const SearchResult& search);
+nlohmann::ordered_json gaits_json(const Problem& problem, const SearchResult& search,
+                                  const nlohmann::ordered_json& warm_start);
+void print_gaits(std::ostream& out, const Problem& problem, const SearchResult& search);
 
 nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& x0, const WalkResult& walk);
 void print_walk(std::ostream& out, const Problem& problem, const Eigen::VectorXd& x0,

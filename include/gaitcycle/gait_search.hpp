@@ -1,0 +1,76 @@
+#pragma once
+// Every period-one gait in a box, without a hand-made guess.
+//
+// Minima of the periodicity defect of the step map, |P(x) - x|^2 (a fall scores a large
+// penalty that shrinks the longer the step lasted), are sought over a box of states with
+// NLopt: by default a multistart of BOBYQA from a scrambled Sobol set (deterministic for a
+// given seed), or NLopt's MLSL (low-discrepancy) or CRS2 global algorithms. Every local
+// minimum whose defect is small is polished with the Ipopt multiple-shooting solver, whose
+// answer is checked by the event simulation as always; duplicates (the same fixed point
+// within a tolerance) are dropped, and the distinct gaits are returned by period.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/shooting.hpp"
+#include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stability.hpp"
+
+namespace gaitcycle {
+
+enum class SearchAlgorithm {
+  kMultistartBobyqa,      ///< Sobol starts, BOBYQA from each (default)
+  kMultistartNelderMead,  ///< Sobol starts, Nelder-Mead from each
+  kMlsl,                  ///< NLopt GN_MLSL_LDS with BOBYQA as its local optimiser
+  kCrs2,                  ///< NLopt GN_CRS2_LM, its best point then polished
+};
+
+/// "multistart-bobyqa", "multistart-neldermead", "mlsl", "crs2"; parse throws InvalidInput.
+const char* to_string(SearchAlgorithm algorithm);
+SearchAlgorithm parse_search_algorithm(const std::string& name);
+
+struct SearchOptions {
+  /// Box of states (size n each); empty: the model's ModelInfo::search_lower/upper.
+  std::vector<double> lower, upper;
+  SearchAlgorithm algorithm = SearchAlgorithm::kMultistartBobyqa;
+  int starts = 48;               ///< start points (multistart) or samples per MLSL round
+  int local_evaluations = 200;   ///< step-map evaluations per local search
+  int global_evaluations = 4000; ///< budget of the NLopt global algorithms
+  unsigned seed = 1;             ///< which Sobol points / NLopt's random stream
+  /// Local minima with max |P(x) - x| below this are polished.
+  double candidate_defect = 2e-2;
+  /// Two gaits are the same when their fixed points differ by less than this (max norm).
+  double duplicate_tolerance = 1e-6;
+  void validate(int state_dim) const;  ///< throws InvalidInput naming the field
+};
+
+/// A verified period-one gait.
+struct Gait {
+  Eigen::VectorXd x;  ///< fixed point on the section
+  double period = 0.0;
+  std::vector<double> phase_durations;
+  double residual = 0.0;  ///< max |P(x) - x| of the event simulation
+  Eigen::MatrixXd dP_dx;
+  Stability stability;
+};
+
+struct SearchResult {
+  std::vector<Gait> gaits;  ///< distinct, by increasing period
+  int local_searches = 0;   ///< local minimisations run
+  int map_evaluations = 0;  ///< step simulations by the search
+  int falls = 0;            ///< of which fell or failed
+  int candidates = 0;       ///< minima below candidate_defect
+  int polished = 0;         ///< candidates handed to Ipopt (the rest were next to a gait)
+  int polish_failures = 0;  ///< polished candidates that did not become a gait
+  int duplicates = 0;       ///< candidates that gave a gait already found
+  double seconds = 0.0;
+  std::string message;      ///< e.g. "no period-one gait found" with the statistics
+};
+
+SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
+                            const SearchOptions& options, const ShootingOptions& polish,
+                            const IntegratorOptions& integrator);
+
+}  // namespace gaitcycle

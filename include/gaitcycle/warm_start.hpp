@@ -1,0 +1,48 @@
+#pragma once
+// The paper's IVP warm start (its Section 2.2 and Appendix B): from a small arbitrary
+// state, walk with the swing foot's every touch of the slope as an event (the mid-stance
+// scuff included), applying the impact map each time, until the motion settles; the last
+// post-event state, with the period guess of the paper's bvp4c call (pi), starts the
+// shooting NLP with the true heel-strike guard.
+//
+// As printed, Appendix B's event `collision1 = cos(theta) - cos(phi) - theta` (direction
+// -1) starts negative and never crosses zero downward from the paper's own start
+// [0.01, 0.02, -0.01, 0]: the walker falls forward before any event. The paper's own
+// eq. (10), the swing foot's height cos(theta) - cos(phi - theta), is what its text
+// describes; with it the walk settles to a periodic scuff cycle. The jump matters too: the
+// paper applies Garcia's heel-strike formulas (theta+ = -theta, phi+ = -2 theta, ...) at
+// every event, i.e. the impact map evaluated on the heel-strike section phi = 2 theta; the
+// physical impact map at a scuff (legs parallel) barely moves the legs and the walker
+// falls. Models supply the event and that jump through HybridModel::warm_start_guard and
+// HybridModel::warm_start_reset.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/simulation.hpp"
+
+namespace gaitcycle {
+
+struct IvpOptions {
+  std::vector<double> start;  ///< first state (empty: ModelInfo::ivp_start)
+  int events = 50;            ///< scuff-or-strike steps to walk (the paper's 50)
+  double period = 3.14159265358979;  ///< period guess for the NLP (the paper's bvp4c start)
+  void validate() const;      ///< throws InvalidInput naming the field
+};
+
+struct IvpWarmStart {
+  bool ok = false;
+  std::string message;
+  Eigen::VectorXd state;       ///< the guess: the last post-event state
+  double period = 0.0;         ///< the guess period (IvpOptions::period)
+  int events = 0;              ///< events walked
+  double last_cycle = 0.0;     ///< duration of the last scuff-to-scuff step
+  double settling = 0.0;       ///< max |x+ - previous x+| over the last step: how settled
+};
+
+IvpWarmStart ivp_warm_start(const HybridModel& model, const Eigen::VectorXd& p,
+                            const IvpOptions& options, const IntegratorOptions& integrator);
+
+}  // namespace gaitcycle
