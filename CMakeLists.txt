@@ -37,6 +37,8 @@ add_library(gaitcycle
   src/shooting_solver.cpp
   src/gait_search.cpp
   src/ivp_warm_start.cpp
+  src/repeated_step_model.cpp
+  src/continuation.cpp
 )
 target_include_directories(gaitcycle
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -58,6 +60,7 @@ add_executable(gaitcycle_cli
   src/cli/find_command.cpp
   src/cli/simulate_command.cpp
   src/cli/models_command.cpp
+  src/cli/continue_command.cpp
 )
 set_target_properties(gaitcycle_cli PROPERTIES OUTPUT_NAME gaitcycle)
 target_include_directories(gaitcycle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

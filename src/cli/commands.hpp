@@ -16,6 +16,7 @@ struct FindArgs {
   std::string warm_start;  ///< "", "guess", "ivp" or "search"
   bool all = false;
   long seed = -1;  ///< -1: the problem file's (default 1)
+  int cycle_steps = 1;  ///< find a period-K gait
   bool json = false;
 };
 int run_find(const FindArgs& args);
@@ -29,6 +30,21 @@ struct SimulateArgs {
   bool json = false;
 };
 int run_simulate(const SimulateArgs& args);
+
+struct ContinueArgs {
+  std::string problem;
+  std::vector<std::string> sets;
+  std::string state;
+  std::string param;
+  double from = 0.0, to = 0.0;
+  double step = 0.0, min_step = 0.0, max_step = 0.0;  ///< 0: defaults
+  std::string method = "arclength";
+  int cycle_steps = 1;
+  int cascade = 1;  ///< follow period doublings up to this many steps per cycle
+  std::string out;
+  bool json = false;
+};
+int run_continue(const ContinueArgs& args);
 
 int run_models(bool json);
 

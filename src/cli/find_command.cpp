@@ -3,7 +3,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/continuation.hpp"
 #include "gaitcycle/gait_search.hpp"
+#include "gaitcycle/repeated_step_model.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/shooting.hpp"
 #include "gaitcycle/stability.hpp"
@@ -92,6 +94,19 @@ std::string choose_warm_start(const FindArgs& args, const Problem& problem) {
   return (problem.guess_state || !args.state.empty()) ? "guess" : "search";
 }
 
+// The K section states and step periods of a period-K gait of the base model.
+nlohmann::ordered_json cycle_json(const RepeatedStepModel& cycle, const Eigen::VectorXd& x,
+                                  const Eigen::VectorXd& p, const IntegratorOptions& integrator) {
+  const BranchPoint b = make_branch_point(cycle, x, p, 0.0, integrator);
+  const StepResult step = simulate_step(cycle, x, p, integrator);
+  nlohmann::ordered_json states = nlohmann::ordered_json::array();
+  states.push_back(std::vector<double>(x.data(), x.data() + x.size()));
+  for (const Event& e : step.events)
+    if (cycle.ends_step(e.phase) && static_cast<int>(states.size()) < cycle.steps())
+      states.push_back(std::vector<double>(e.x_plus.data(), e.x_plus.data() + e.x_plus.size()));
+  return {{"cycle_steps", cycle.steps()}, {"section_states", states}, {"step_periods", b.step_periods}};
+}
+
 int no_gait(const Problem& problem, const std::string& what) {
   std::cerr << "gaitcycle find: no gait: " << problem.source << ": " << what << "\n";
   return kExitNoGait;
@@ -112,8 +127,55 @@ int run_find(const FindArgs& args) {
   const std::string warm_start = choose_warm_start(args, problem);
   if (warm_start == "search" && args.solver == "newton")
     throw InvalidInput("--warm-start search polishes its candidates with ipopt; drop --solver newton");
-  const HybridModel& model = *problem.model;
+  if (args.cycle_steps < 1 || args.cycle_steps > 64)
+    throw InvalidInput("--cycle-steps " + std::to_string(args.cycle_steps) +
+                       ": must be an integer in [1, 64]");
+  if (args.cycle_steps > 1 && (warm_start != "guess" || args.all))
+    throw InvalidInput("--cycle-steps needs a guess (guess.state or --state): the search and "
+                       "the ivp route give period-one gaits");
   nlohmann::ordered_json warm = {{"name", warm_start}};
+  if (args.cycle_steps > 1) {
+    // A period-K gait is a fixed point of the K-step map; the problem's model becomes it.
+    const auto base = problem.model;
+    const auto cycle = std::make_shared<RepeatedStepModel>(base, args.cycle_steps);
+    Eigen::VectorXd guess = initial_state(problem, args.state);
+    problem.model = cycle;
+    FoundGait gait = args.solver == "newton"
+                         ? solve_newton(problem, guess)
+                         : solve_ipopt(problem, guess,
+                                       problem.guess_period ? *problem.guess_period * args.cycle_steps
+                                                            : period_guess(problem, guess),
+                                       args.segments);
+    std::string note;
+    if (gait.converged) {
+      const int d = minimal_period(*base, gait.x, problem.params, args.cycle_steps, 1e-7, problem.integrator);
+      if (d != args.cycle_steps) {
+        // A period-d gait traversed K/d times: restart along its flip direction.
+        const FixedPointResult k = find_period_k_gait(base, gait.x, problem.params, args.cycle_steps,
+                                                      problem.newton, problem.integrator);
+        if (!k.converged()) return no_gait(problem, k.message);
+        note = k.message;
+        gait = args.solver == "newton" ? solve_newton(problem, k.x)
+                                       : solve_ipopt(problem, k.x, k.period, args.segments);
+      }
+    }
+    if (!gait.converged) return no_gait(problem, gait.solver + " " + gait.status + ": " + gait.message);
+    const Stability stability = analyze_stability(*cycle, gait.x, problem.params, gait.dP_dx);
+    if (args.json) {
+      auto j = gait_json(problem, gait, stability);
+      j["model"] = base->info().name;
+      j.update(cycle_json(*cycle, gait.x, problem.params, problem.integrator));
+      if (!note.empty()) j["note"] = note;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      print_gait(std::cout, problem, gait, stability);
+      std::cout << "(a period-" << args.cycle_steps << " gait: the fixed point, period and "
+                << "multipliers are those of the " << args.cycle_steps << "-step map)\n";
+      if (!note.empty()) std::cout << note << "\n";
+    }
+    return kExitOk;
+  }
+  const HybridModel& model = *problem.model;
 
   if (warm_start == "search") {
     const SearchResult search =

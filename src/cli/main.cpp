@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
                        "(global search); default: guess if there is one, else search");
   find_cmd->add_flag("--all", find.all, "list every period-one gait the search finds");
   find_cmd->add_option("--seed", find.seed, "seed of the search (reproducible; default 1)");
+  find_cmd->add_option("--cycle-steps", find.cycle_steps, "find a period-K gait (default 1)");
   find_cmd->add_flag("--json", find.json, "print one JSON object");
 
   SimulateArgs sim;
@@ -39,6 +40,26 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sim_cmd->add_flag("--json", sim.json, "print the summary as one JSON object");
+
+  ContinueArgs cont;
+  auto* cont_cmd = app.add_subcommand("continue", "follow a gait as a parameter changes");
+  cont_cmd->add_option("problem", cont.problem, "problem file (JSON)")->required();
+  cont_cmd->add_option("--param", cont.param, "parameter to vary, e.g. gamma")->required();
+  cont_cmd->add_option("--from", cont.from, "start value")->required();
+  cont_cmd->add_option("--to", cont.to, "end value")->required();
+  cont_cmd->add_option("--step", cont.step, "first step (default 1e-3)");
+  cont_cmd->add_option("--min-step", cont.min_step, "smallest step (default 1e-7)");
+  cont_cmd->add_option("--max-step", cont.max_step, "largest step (default 2e-2)");
+  cont_cmd->add_option("--method", cont.method, "arclength (default, passes folds) or natural");
+  cont_cmd->add_option("--cycle-steps", cont.cycle_steps, "follow a period-K gait (default 1)");
+  cont_cmd->add_option("--cascade", cont.cascade,
+                       "switch onto period-doubled branches up to this period (default: off)");
+  cont_cmd->add_option("--state", cont.state, "start guess x1,x2,... (default guess.state)");
+  cont_cmd->add_option("--set", cont.sets, "override a parameter: NAME=VALUE (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cont_cmd->add_option("--out", cont.out, "write the branch points as CSV");
+  cont_cmd->add_flag("--json", cont.json, "print the branches as one JSON object");
 
   bool models_json = false;
   auto* models_cmd = app.add_subcommand("models", "list the walker models and their parameters");
@@ -58,6 +79,10 @@ int main(int argc, char** argv) {
   try {
     if (*find_cmd) return run_find(find);
     if (*sim_cmd) return run_simulate(sim);
+    if (*cont_cmd) {
+      if (cont.cascade < cont.cycle_steps) cont.cascade = cont.cycle_steps;
+      return run_continue(cont);
+    }
     if (*models_cmd) return run_models(models_json);
   } catch (const gaitcycle::InvalidInput& e) {
     std::cerr << "gaitcycle: error: " << e.what() << "\n";

@@ -1,0 +1,124 @@
+#pragma once
+// Following a gait as a named parameter changes: natural-parameter continuation (secant
+// predictor, Newton corrector at fixed parameter) or pseudo-arclength continuation, which
+// passes through folds. Both solve P(x; lambda) - x = 0 with the exact Jacobian
+// [DP - I, dP/dlambda] from the variational equations; step sizes adapt (halve on a
+// failed or slow corrector, grow on easy ones, within [min_step, max_step]).
+//
+// Along the branch three test functions of the multipliers mu_i of the map on the section
+// are watched; a sign change between two points is located (TOMS 748 along the arclength
+// of the secant, each evaluation a corrector solve) to 1e-9 in arclength:
+//   fold              det(B - I)   = prod(mu_i - 1)            (a multiplier at +1)
+//   period doubling   det(B + I)   = prod(mu_i + 1)            (a multiplier at -1)
+//   Neimark-Sacker    prod_{i<j}(mu_i mu_j - 1)                (a complex pair on |mu| = 1;
+//                     a real reciprocal pair gives a zero too, and is not reported)
+// Period-k gaits are followed as fixed points of the k-step map (RepeatedStepModel).
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/newton.hpp"
+#include "gaitcycle/simulation.hpp"
+
+namespace gaitcycle {
+
+enum class ContinuationMethod { kNatural, kArclength };
+
+struct ContinuationOptions {
+  std::string parameter;  ///< name of the parameter to vary
+  double from = 0.0, to = 0.0;
+  ContinuationMethod method = ContinuationMethod::kArclength;
+  double step = 1e-3;      ///< first step (arclength in (x, lambda), or in lambda if natural)
+  double min_step = 1e-7;  ///< give up below this
+  double max_step = 2e-2;
+  int max_points = 5000;
+  int corrector_iterations = 8;
+  double tolerance = 1e-11;  ///< max |P(x) - x| at a branch point
+  bool locate_bifurcations = true;
+  int cycle_steps = 1;       ///< follow a period-k gait (k-step map)
+  /// If set (size n + 1: state, parameter), the first step heads away from this point (a
+  /// branch born at a period doubling starts with a nearly vertical tangent).
+  Eigen::VectorXd away_from;
+  void validate() const;     ///< throws InvalidInput naming the field
+};
+
+struct BranchPoint {
+  double parameter = 0.0;
+  Eigen::VectorXd x;                   ///< fixed point of the k-step map (first section state)
+  double period = 0.0;                 ///< of the k steps
+  std::vector<double> step_periods;    ///< each of the k steps
+  Eigen::VectorXcd multipliers;        ///< of the k-step map on the section, by modulus
+  double max_abs_multiplier = 0.0;
+  bool stable = false;
+};
+
+enum class BifurcationType { kFold, kPeriodDoubling, kNeimarkSacker };
+const char* to_string(BifurcationType type);
+
+struct Bifurcation {
+  BifurcationType type;
+  BranchPoint point;  ///< the located point
+};
+
+enum class ContinuationStatus {
+  kReachedEnd,     ///< the branch reached `to`
+  kLeftRange,      ///< it turned back (a fold) and left [from, to] on the near side
+  kStepTooSmall,   ///< the corrector failed down to min_step (the gait ends or falls)
+  kMaxPoints,
+  kStartFailed,    ///< no gait at `from` near the start guess
+};
+const char* to_string(ContinuationStatus status);
+
+struct ContinuationResult {
+  ContinuationStatus status = ContinuationStatus::kStartFailed;
+  std::string message;
+  std::vector<BranchPoint> points;
+  std::vector<Bifurcation> bifurcations;
+  int corrector_failures = 0;
+  double seconds = 0.0;
+};
+
+/// Follows the gait near `guess` (solved first at parameter = from) toward `to`.
+ContinuationResult continue_gait(std::shared_ptr<const HybridModel> model,
+                                 const Eigen::VectorXd& guess, const Eigen::VectorXd& p,
+                                 const ContinuationOptions& options,
+                                 const IntegratorOptions& integrator);
+
+/// Fills a branch point (multipliers, step periods) for a fixed point x of the k-step map.
+BranchPoint make_branch_point(const HybridModel& k_step_model, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd& p, double parameter,
+                              const IntegratorOptions& integrator);
+
+/// The period-2k gait born at a period doubling of a period-k branch: Newton on the 2k-step
+/// map from the k-cycle perturbed along the eigenvector of its multiplier near -1, at the
+/// parameter nudged to either side. Of the genuine period-2k solutions, the one whose
+/// leading multiplier is nearest +1 is taken: at its birth the doubled cycle has a
+/// multiplier at +1 (the square of the flip). ok = false (with the reason) if none.
+struct BranchSwitch {
+  bool ok = false;
+  std::string message;
+  Eigen::VectorXd x;
+  double parameter = 0.0;
+  int cycle_steps = 0;
+};
+BranchSwitch switch_at_period_doubling(std::shared_ptr<const HybridModel> model,
+                                       const Bifurcation& period_doubling, const Eigen::VectorXd& p,
+                                       int parameter_index, int cycle_steps, double direction,
+                                       const IntegratorOptions& integrator);
+
+/// A period-k gait from a guess, by Newton on the k-step map. A solution whose minimal
+/// period is a proper divisor d of k (a period-d gait traversed k/d times) is not one:
+/// then the search restarts from that gait perturbed along the eigenvector of its d-step
+/// multiplier nearest -1. `message` says what happened.
+FixedPointResult find_period_k_gait(std::shared_ptr<const HybridModel> model,
+                                    const Eigen::VectorXd& guess, const Eigen::VectorXd& p, int k,
+                                    const NewtonOptions& newton, const IntegratorOptions& integrator);
+
+/// Smallest d dividing k with |P^d(x) - x| <= tolerance (k itself if none smaller).
+int minimal_period(const HybridModel& base, const Eigen::VectorXd& x, const Eigen::VectorXd& p,
+                   int k, double tolerance, const IntegratorOptions& integrator);
+
+}  // namespace gaitcycle

@@ -1,0 +1,48 @@
+#pragma once
+// k consecutive steps of a model as one step: the phases of `base` repeated k times. Its
+// step map is P^k, so its fixed points are the period-k gaits of `base`, and every solver
+// (Newton, multiple shooting with k copies of the step closing after k impacts,
+// stability, continuation) works on them unchanged.
+
+#include <memory>
+
+#include "gaitcycle/hybrid_model.hpp"
+
+namespace gaitcycle {
+
+class RepeatedStepModel final : public HybridModel {
+ public:
+  RepeatedStepModel(std::shared_ptr<const HybridModel> base, int steps);
+
+  const ModelInfo& info() const override { return info_; }
+  int steps() const { return steps_; }
+  const HybridModel& base() const { return *base_; }
+  /// Phase of the base model and whether the phase ends a base step.
+  int base_phase(int phase) const { return phase % base_phases_; }
+  bool ends_step(int phase) const { return base_phase(phase) == base_phases_ - 1; }
+
+  void flow(int k, const double* x, const double* p, double* dx, double* A, double* B) const override {
+    base_->flow(base_phase(k), x, p, dx, A, B);
+  }
+  double guard(int k, const double* x, const double* p, double* gx, double* gp) const override {
+    return base_->guard(base_phase(k), x, p, gx, gp);
+  }
+  GuardDirection guard_direction(int k) const override { return base_->guard_direction(base_phase(k)); }
+  bool event_admissible(int k, const double* x, const double* p) const override {
+    return base_->event_admissible(base_phase(k), x, p);
+  }
+  void reset(int k, const double* x, const double* p, double* xp, double* Rx, double* Rp) const override {
+    base_->reset(base_phase(k), x, p, xp, Rx, Rp);
+  }
+  FallKind check_fall(int k, const double* x, const double* p) const override {
+    return base_->check_fall(base_phase(k), x, p);
+  }
+
+ private:
+  std::shared_ptr<const HybridModel> base_;
+  int steps_;
+  int base_phases_;
+  ModelInfo info_;
+};
+
+}  // namespace gaitcycle

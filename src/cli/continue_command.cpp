@@ -1,0 +1,186 @@
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "format.hpp"
+#include "gaitcycle/continuation.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/gait_search.hpp"
+#include "report.hpp"
+
+namespace gaitcycle::cli {
+namespace {
+
+struct FollowedBranch {
+  int cycle_steps;
+  ContinuationResult result;
+};
+
+nlohmann::ordered_json point_json(const BranchPoint& b) {
+  return {{"parameter", b.parameter},
+          {"fixed_point", std::vector<double>(b.x.data(), b.x.data() + b.x.size())},
+          {"period", b.period},
+          {"step_periods", b.step_periods},
+          {"eigenvalues", complex_pairs_json(b.multipliers)},
+          {"max_abs_eigenvalue", b.max_abs_multiplier},
+          {"stable", b.stable}};
+}
+
+std::string branches_csv(const Problem& problem, const std::vector<FollowedBranch>& branches,
+                         const std::string& parameter) {
+  std::ostringstream csv;
+  csv.precision(17);
+  const ModelInfo& info = problem.model->info();
+  const int n = info.state_dim();
+  csv << "branch,cycle_steps," << parameter;
+  for (const auto& s : info.state_names) csv << "," << s;
+  csv << ",period,max_abs_multiplier,stable";
+  for (int i = 0; i < n - 1; ++i) csv << ",mu" << i << "_re,mu" << i << "_im";
+  csv << "\n";
+  for (std::size_t b = 0; b < branches.size(); ++b)
+    for (const BranchPoint& pt : branches[b].result.points) {
+      csv << b << "," << branches[b].cycle_steps << "," << pt.parameter;
+      for (int i = 0; i < n; ++i) csv << "," << pt.x[i];
+      csv << "," << pt.period << "," << pt.max_abs_multiplier << "," << (pt.stable ? 1 : 0);
+      for (Eigen::Index i = 0; i < pt.multipliers.size(); ++i)
+        csv << "," << pt.multipliers[i].real() << "," << pt.multipliers[i].imag();
+      csv << "\n";
+    }
+  return csv.str();
+}
+
+}  // namespace
+
+int run_continue(const ContinueArgs& args) {
+  Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
+  ContinuationOptions options;
+  options.parameter = args.param;
+  options.from = args.from;
+  options.to = args.to;
+  if (args.step > 0) options.step = args.step;
+  if (args.min_step > 0) options.min_step = args.min_step;
+  if (args.max_step > 0) options.max_step = args.max_step;
+  options.max_step = std::max(options.max_step, options.step);
+  options.min_step = std::min(options.min_step, options.step);
+  if (args.method == "natural")
+    options.method = ContinuationMethod::kNatural;
+  else if (args.method != "arclength")
+    throw InvalidInput("--method '" + args.method + "': accepted: arclength, natural");
+  options.cycle_steps = args.cycle_steps;
+  options.validate();
+  if (args.cascade < args.cycle_steps || args.cascade > 64)
+    throw InvalidInput("--cascade " + std::to_string(args.cascade) +
+                       ": must be an integer in [--cycle-steps, 64]");
+  const ModelInfo& info = problem.model->info();
+  const int index = parameter_index(info.parameters, args.param, info.name);
+  problem.params[index] = args.from;
+  validate_parameter(info.parameters[index], args.from, info.name);
+
+  // The start: a period-K gait near the guess at `from` (or the search's most stable).
+  Eigen::VectorXd guess;
+  if (!args.state.empty() || problem.guess_state) {
+    guess = initial_state(problem, args.state);
+  } else {
+    const SearchResult s = find_all_gaits(*problem.model, problem.params, problem.search,
+                                          problem.shooting, problem.integrator);
+    if (s.gaits.empty()) {
+      std::cerr << "gaitcycle continue: no gait: " << problem.source << ": at " << args.param
+                << " = " << format_number(args.from) << ": " << s.message << "\n";
+      return kExitNoGait;
+    }
+    guess = s.gaits.back().x;
+    for (const Gait& g : s.gaits)
+      if (g.stability.max_abs_multiplier < 1.0) guess = g.x;
+  }
+  if (options.cycle_steps > 1) {
+    const FixedPointResult k = find_period_k_gait(problem.model, guess, problem.params,
+                                                  options.cycle_steps, problem.newton, problem.integrator);
+    if (!k.converged()) {
+      std::cerr << "gaitcycle continue: no gait: " << problem.source << ": " << k.message << "\n";
+      return kExitNoGait;
+    }
+    guess = k.x;
+  }
+
+  std::vector<FollowedBranch> branches;
+  branches.push_back({options.cycle_steps,
+                      continue_gait(problem.model, guess, problem.params, options, problem.integrator)});
+  // Follow period doublings onto the doubled branches, up to --cascade steps per cycle.
+  for (std::size_t b = 0; b < branches.size(); ++b) {
+    const int k = branches[b].cycle_steps;
+    if (2 * k > args.cascade) continue;
+    for (const Bifurcation& bif : branches[b].result.bifurcations) {
+      if (bif.type != BifurcationType::kPeriodDoubling) continue;
+      const double direction = args.to > args.from ? 1.0 : -1.0;
+      const BranchSwitch sw = switch_at_period_doubling(problem.model, bif, problem.params, index, k,
+                                                        direction, problem.integrator);
+      if (!sw.ok) continue;
+      ContinuationOptions doubled = options;
+      doubled.cycle_steps = 2 * k;
+      doubled.from = sw.parameter;
+      doubled.away_from.resize(bif.point.x.size() + 1);
+      doubled.away_from << bif.point.x, bif.point.parameter;
+      branches.push_back({2 * k, continue_gait(problem.model, sw.x, problem.params, doubled,
+                                               problem.integrator)});
+      break;  // one doubling per branch: the first one met
+    }
+  }
+  if (branches.front().result.status == ContinuationStatus::kStartFailed) {
+    std::cerr << "gaitcycle continue: no gait: " << problem.source << ": "
+              << branches.front().result.message << "\n";
+    return kExitNoGait;
+  }
+  if (!args.out.empty()) write_file_atomically(args.out, branches_csv(problem, branches, args.param));
+
+  if (args.json) {
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const FollowedBranch& fb : branches) {
+      nlohmann::ordered_json points = nlohmann::ordered_json::array(), bifs = nlohmann::ordered_json::array();
+      for (const BranchPoint& pt : fb.result.points) points.push_back(point_json(pt));
+      for (const Bifurcation& b : fb.result.bifurcations) {
+        auto j = point_json(b.point);
+        j["type"] = to_string(b.type);
+        bifs.push_back(j);
+      }
+      all.push_back({{"cycle_steps", fb.cycle_steps},
+                     {"status", to_string(fb.result.status)},
+                     {"message", fb.result.message},
+                     {"seconds", fb.result.seconds},
+                     {"bifurcations", bifs},
+                     {"points", points}});
+    }
+    std::cout << nlohmann::ordered_json{{"model", info.name},
+                                        {"params", params_json(problem)},
+                                        {"parameter", args.param},
+                                        {"state_names", info.state_names},
+                                        {"branches", all}}
+                     .dump(2)
+              << "\n";
+    return kExitOk;
+  }
+  for (const FollowedBranch& fb : branches) {
+    const auto& r = fb.result;
+    std::cout << "period-" << fb.cycle_steps << " branch: " << to_string(r.status) << ": "
+              << r.message << ", " << format_number(r.seconds) << " s\n";
+    if (!r.points.empty())
+      std::cout << "  from " << args.param << " = " << format_number(r.points.front().parameter)
+                << " (theta_st " << format_number(r.points.front().x[0]) << ") to "
+                << format_number(r.points.back().parameter) << " (theta_st "
+                << format_number(r.points.back().x[0]) << ")\n";
+    for (const Bifurcation& b : r.bifurcations) {
+      std::cout << "  " << to_string(b.type) << " at " << args.param << " = "
+                << format_number(b.point.parameter) << ", multipliers:";
+      for (Eigen::Index i = 0; i < b.point.multipliers.size(); ++i)
+        std::cout << " " << format_number(b.point.multipliers[i].real())
+                  << (b.point.multipliers[i].imag() != 0
+                          ? (b.point.multipliers[i].imag() > 0 ? "+" : "") +
+                                format_number(b.point.multipliers[i].imag()) + "i"
+                          : "");
+      std::cout << "\n";
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace gaitcycle::cli

@@ -1,0 +1,453 @@
+#include "gaitcycle/continuation.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <boost/math/tools/roots.hpp>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "format.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/repeated_step_model.hpp"
+#include "gaitcycle/stability.hpp"
+#include "option_checks.hpp"
+
+namespace gaitcycle {
+namespace {
+
+// The branch in y = (x, lambda): F(y) = P(x; lambda) - x with J = [DP - I, dP/dlambda].
+class Branch {
+ public:
+  Branch(const HybridModel& model, Eigen::VectorXd p, int index, const IntegratorOptions& integrator)
+      : model_(model), p_(std::move(p)), index_(index), integrator_(integrator),
+        n_(model.info().state_dim()) {}
+
+  int n() const { return n_; }
+
+  bool evaluate(const Eigen::VectorXd& y, Eigen::VectorXd& F, Eigen::MatrixXd& J) const {
+    Eigen::VectorXd p = p_;
+    p[index_] = y[n_];
+    const ModelInfo& info = model_.info();
+    if (!info.parameters[index_].accepts(y[n_])) return false;
+    const StepResult step = simulate_step(model_, y.head(n_), p, integrator_,
+                                          Sensitivity::kStateAndParameters);
+    if (!step.completed()) return false;
+    F = step.x_end - y.head(n_);
+    J.resize(n_, n_ + 1);
+    J.leftCols(n_) = step.dP_dx - Eigen::MatrixXd::Identity(n_, n_);
+    J.col(n_) = step.dP_dp.col(index_);
+    return F.allFinite() && J.allFinite();
+  }
+
+  /// Newton on F = 0 with the parameter fixed (natural), or on [F; t.(y - y_pred)] = 0.
+  bool correct(Eigen::VectorXd& y, const Eigen::VectorXd* tangent, int max_iterations,
+               double tolerance, int* iterations) const {
+    const Eigen::VectorXd y_pred = y;
+    Eigen::VectorXd F;
+    Eigen::MatrixXd J;
+    for (int it = 0; it <= max_iterations; ++it) {
+      if (!evaluate(y, F, J)) return false;
+      const double gap = tangent ? std::abs(tangent->dot(y - y_pred)) : 0.0;
+      if (F.lpNorm<Eigen::Infinity>() <= tolerance && gap <= tolerance) {
+        if (iterations) *iterations = it;
+        return true;
+      }
+      if (it == max_iterations) break;
+      if (tangent) {
+        Eigen::MatrixXd A(n_ + 1, n_ + 1);
+        A.topRows(n_) = J;
+        A.row(n_) = tangent->transpose();
+        Eigen::VectorXd rhs(n_ + 1);
+        rhs << -F, -tangent->dot(y - y_pred);
+        const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+        if (!lu.isInvertible()) return false;
+        y += lu.solve(rhs);
+      } else {
+        const Eigen::FullPivLU<Eigen::MatrixXd> lu(J.leftCols(n_));
+        if (!lu.isInvertible()) return false;
+        y.head(n_) += lu.solve(-F);
+      }
+    }
+    return false;
+  }
+
+  /// Unit null vector of J at y, oriented along `previous` (or with d lambda of `sign`).
+  bool tangent(const Eigen::VectorXd& y, const Eigen::VectorXd* previous, double sign,
+               Eigen::VectorXd& t) const {
+    Eigen::VectorXd F;
+    Eigen::MatrixXd J;
+    if (!evaluate(y, F, J)) return false;
+    // The right singular vector of the smallest singular value: well defined even where
+    // J is close to losing rank (next to a branch point), unlike an LU kernel.
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+    t = svd.matrixV().col(n_).normalized();
+    const double orientation = previous ? t.dot(*previous) : t[n_] * sign;
+    if (orientation < 0) t = -t;
+    return true;
+  }
+
+  Eigen::VectorXd params(double lambda) const {
+    Eigen::VectorXd p = p_;
+    p[index_] = lambda;
+    return p;
+  }
+
+ private:
+  const HybridModel& model_;
+  Eigen::VectorXd p_;
+  int index_;
+  const IntegratorOptions& integrator_;
+  int n_;
+};
+
+// The three test functions of a branch point's section multipliers.
+std::array<double, 3> test_functions(const Eigen::VectorXcd& mu) {
+  std::complex<double> fold = 1.0, doubling = 1.0, torus = 1.0;
+  for (Eigen::Index i = 0; i < mu.size(); ++i) {
+    fold *= mu[i] - 1.0;
+    doubling *= mu[i] + 1.0;
+    for (Eigen::Index j = i + 1; j < mu.size(); ++j) torus *= mu[i] * mu[j] - 1.0;
+  }
+  return {fold.real(), doubling.real(), torus.real()};
+}
+
+// Whether a located zero of test function `kind` is that bifurcation (see the header).
+bool confirms(int kind, const Eigen::VectorXcd& mu) {
+  for (Eigen::Index i = 0; i < mu.size(); ++i) {
+    const bool real = std::abs(mu[i].imag()) < 1e-6;
+    if (kind == 0 && real && std::abs(mu[i].real() - 1.0) < 1e-3) return true;
+    if (kind == 1 && real && std::abs(mu[i].real() + 1.0) < 1e-3) return true;
+    if (kind == 2 && !real && std::abs(std::abs(mu[i]) - 1.0) < 1e-3) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* to_string(BifurcationType type) {
+  switch (type) {
+    case BifurcationType::kFold: return "fold";
+    case BifurcationType::kPeriodDoubling: return "period_doubling";
+    case BifurcationType::kNeimarkSacker: return "neimark_sacker";
+  }
+  return "unknown";
+}
+
+const char* to_string(ContinuationStatus status) {
+  switch (status) {
+    case ContinuationStatus::kReachedEnd: return "reached_end";
+    case ContinuationStatus::kLeftRange: return "left_range";
+    case ContinuationStatus::kStepTooSmall: return "step_too_small";
+    case ContinuationStatus::kMaxPoints: return "max_points";
+    case ContinuationStatus::kStartFailed: return "start_failed";
+  }
+  return "unknown";
+}
+
+void ContinuationOptions::validate() const {
+  constexpr const char* kGroup = "continuation";
+  if (!(std::isfinite(from) && std::isfinite(to) && from != to))
+    throw InvalidInput("continuation --from " + format_number(from) + " --to " + format_number(to) +
+                       ": must be finite and different");
+  require_positive(kGroup, "step", step);
+  require_positive(kGroup, "min_step", min_step);
+  require_positive(kGroup, "max_step", max_step);
+  if (!(min_step <= step && step <= max_step))
+    throw InvalidInput("continuation steps: need min_step <= step <= max_step (got " +
+                       format_number(min_step) + ", " + format_number(step) + ", " +
+                       format_number(max_step) + ")");
+  require_integer_in(kGroup, "max_points", max_points, 2, 1000000);
+  require_integer_in(kGroup, "corrector_iterations", corrector_iterations, 1, 100);
+  require_positive(kGroup, "tolerance", tolerance);
+  require_integer_in(kGroup, "cycle_steps", cycle_steps, 1, 64);
+}
+
+BranchPoint make_branch_point(const HybridModel& model, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd& p, double parameter,
+                              const IntegratorOptions& integrator) {
+  const StepResult step = simulate_step(model, x, p, integrator, Sensitivity::kState);
+  BranchPoint b;
+  b.parameter = parameter;
+  b.x = x;
+  b.period = step.period;
+  const auto* repeated = dynamic_cast<const RepeatedStepModel*>(&model);
+  double start = 0.0;
+  for (std::size_t e = 0; e < step.events.size(); ++e) {
+    if (repeated && !repeated->ends_step(step.events[e].phase)) continue;
+    b.step_periods.push_back(step.events[e].time - start);
+    start = step.events[e].time;
+  }
+  if (step.completed()) {
+    const Stability s = analyze_stability(model, x, p, step.dP_dx);
+    b.multipliers = s.section_multipliers;
+    b.max_abs_multiplier = s.max_abs_multiplier;
+    b.stable = s.stable;
+  }
+  return b;
+}
+
+ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
+                                 const Eigen::VectorXd& guess, const Eigen::VectorXd& p0,
+                                 const ContinuationOptions& options,
+                                 const IntegratorOptions& integrator) {
+  options.validate();
+  integrator.validate();
+  const auto start_clock = std::chrono::steady_clock::now();
+  const std::shared_ptr<const HybridModel> model =
+      options.cycle_steps > 1 ? std::make_shared<RepeatedStepModel>(base, options.cycle_steps) : base;
+  const ModelInfo& info = model->info();
+  const int index = parameter_index(info.parameters, options.parameter, info.name);
+  validate_parameter(info.parameters[index], options.from, info.name);
+  validate_parameter(info.parameters[index], options.to, info.name);
+  check_dimensions(*model, guess, p0, "start guess");
+  const Branch branch(*model, p0, index, integrator);
+  const int n = branch.n();
+  const double sign = options.to > options.from ? 1.0 : -1.0;
+  const double lo = std::min(options.from, options.to), hi = std::max(options.from, options.to);
+  ContinuationResult result;
+  auto done = [&](ContinuationStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message) + " (" + std::to_string(result.points.size()) + " points, " +
+                     std::to_string(result.bifurcations.size()) + " bifurcations)";
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
+    return result;
+  };
+  auto record = [&](const Eigen::VectorXd& y) {
+    result.points.push_back(make_branch_point(*model, y.head(n), branch.params(y[n]), y[n], integrator));
+  };
+
+  Eigen::VectorXd y(n + 1);
+  y << guess, options.from;
+  if (!branch.correct(y, nullptr, 30, options.tolerance, nullptr))
+    return done(ContinuationStatus::kStartFailed,
+                "no gait at " + options.parameter + " = " + format_number(options.from) +
+                    " near the start guess");
+  record(y);
+  Eigen::VectorXd t;
+  if (!branch.tangent(y, nullptr, sign, t))
+    return done(ContinuationStatus::kStartFailed, "no tangent at the start point");
+  if (options.away_from.size() == n + 1 && t.dot(y - options.away_from) < 0) t = -t;
+
+  auto locate = [&](int kind, const Eigen::VectorXd& ya, const Eigen::VectorXd& ta, double s_end) {
+    // The point on the branch at arclength s along the secant direction ta from ya.
+    auto point_at = [&](double s, Eigen::VectorXd& ys) {
+      ys = ya + s * ta;
+      return branch.correct(ys, &ta, options.corrector_iterations + 4, options.tolerance, nullptr);
+    };
+    auto tau = [&](double s) {
+      Eigen::VectorXd ys;
+      if (!point_at(s, ys)) throw std::runtime_error("corrector failed while locating");
+      const BranchPoint b = make_branch_point(*model, ys.head(n), branch.params(ys[n]), ys[n], integrator);
+      return test_functions(b.multipliers)[kind];
+    };
+    std::uintmax_t iterations = 60;
+    const auto bracket = boost::math::tools::toms748_solve(
+        tau, 0.0, s_end, [](double a, double b) { return std::abs(b - a) <= 1e-9; }, iterations);
+    Eigen::VectorXd ys;
+    if (!point_at(0.5 * (bracket.first + bracket.second), ys)) return false;
+    const BranchPoint b = make_branch_point(*model, ys.head(n), branch.params(ys[n]), ys[n], integrator);
+    if (!confirms(kind, b.multipliers)) return false;
+    result.bifurcations.push_back({kind == 0   ? BifurcationType::kFold
+                                   : kind == 1 ? BifurcationType::kPeriodDoubling
+                                               : BifurcationType::kNeimarkSacker,
+                                   b});
+    return true;
+  };
+
+  double h = options.step;
+  Eigen::VectorXd y_prev = y;
+  while (static_cast<int>(result.points.size()) < options.max_points) {
+    // Predictor and corrector.
+    Eigen::VectorXd y_new;
+    int iterations = 0;
+    bool ok = false;
+    if (options.method == ContinuationMethod::kArclength) {
+      y_new = y + h * t;
+      ok = branch.correct(y_new, &t, options.corrector_iterations, options.tolerance, &iterations);
+    } else {
+      // Secant predictor in x, a step h in lambda; the last step lands on `to` exactly.
+      const double dl = sign * std::min(h, std::abs(options.to - y[n]));
+      y_new = y;
+      if (result.points.size() > 1 && y[n] != y_prev[n])
+        y_new.head(n) += (y.head(n) - y_prev.head(n)) * (dl / (y[n] - y_prev[n]));
+      y_new[n] = y[n] + dl;
+      ok = branch.correct(y_new, nullptr, options.corrector_iterations, options.tolerance, &iterations);
+    }
+    // A period-k branch must not slide onto a period-d one (d | k) traversed k/d times: next
+    // to a period doubling the two lie close together.
+    if (ok && options.cycle_steps > 1)
+      ok = minimal_period(*base, y_new.head(n), branch.params(y_new[n]), options.cycle_steps,
+                          1e-7, integrator) == options.cycle_steps;
+    Eigen::VectorXd t_new;
+    if (ok) ok = branch.tangent(y_new, &t, sign, t_new);
+    if (!ok) {
+      ++result.corrector_failures;
+      h *= 0.5;
+      if (h < options.min_step)
+        return done(ContinuationStatus::kStepTooSmall,
+                    "the corrector failed down to the minimum step at " + options.parameter + " = " +
+                        format_number(y[n]) + " (the gait ends, or falls, there)");
+      continue;
+    }
+    // Past `to`: land exactly on it with the parameter fixed, and stop.
+    const bool passed = sign * (y_new[n] - options.to) > 0;
+    if (passed && options.method == ContinuationMethod::kArclength) {
+      Eigen::VectorXd y_end = y + (y_new - y) * ((options.to - y[n]) / (y_new[n] - y[n]));
+      y_end[n] = options.to;
+      if (branch.correct(y_end, nullptr, options.corrector_iterations + 4, options.tolerance, nullptr))
+        y_new = y_end;
+    }
+    const BranchPoint& last = result.points.back();
+    record(y_new);
+    const BranchPoint& now = result.points.back();
+    if (options.locate_bifurcations && last.multipliers.size() && now.multipliers.size()) {
+      const auto a = test_functions(last.multipliers), b = test_functions(now.multipliers);
+      for (int kind = 0; kind < 3; ++kind) {
+        if ((a[kind] > 0) == (b[kind] > 0)) continue;
+        const Eigen::VectorXd secant = (y_new - y).normalized();
+        try {
+          locate(kind, y, secant, (y_new - y).norm());
+        } catch (const std::exception&) {
+          // Not located: the branch points on both sides are still reported.
+        }
+      }
+      std::stable_sort(result.bifurcations.begin(), result.bifurcations.end(),
+                       [&](const Bifurcation& u, const Bifurcation& v) {
+                         return sign * u.point.parameter < sign * v.point.parameter;
+                       });
+    }
+    y_prev = y;
+    y = y_new;
+    t = t_new;
+    if (options.method == ContinuationMethod::kNatural ? y[n] == options.to : passed)
+      return done(ContinuationStatus::kReachedEnd, "reached " + options.parameter + " = " +
+                                                       format_number(options.to));
+    if (y[n] < lo - 1e-12 || y[n] > hi + 1e-12)
+      return done(ContinuationStatus::kLeftRange,
+                  "the branch turned back (fold) and left the range at " + options.parameter +
+                      " = " + format_number(y[n]));
+    // Step size: grow on easy corrections, shrink on laborious ones.
+    if (iterations <= 2)
+      h = std::min(options.max_step, 1.5 * h);
+    else if (iterations >= 5)
+      h = std::max(options.min_step, 0.6 * h);
+  }
+  return done(ContinuationStatus::kMaxPoints, "stopped at max_points");
+}
+
+int minimal_period(const HybridModel& base, const Eigen::VectorXd& x, const Eigen::VectorXd& p,
+                   int k, double tolerance, const IntegratorOptions& integrator) {
+  Eigen::VectorXd xi = x;
+  for (int d = 1; d < k; ++d) {
+    const StepResult step = simulate_step(base, xi, p, integrator);
+    if (!step.completed()) return k;
+    xi = step.x_end;
+    if (k % d == 0 && (xi - x).lpNorm<Eigen::Infinity>() <= tolerance) return d;
+  }
+  return k;
+}
+
+namespace {
+
+// Real eigenvector of the multiplier of DP nearest -1.
+bool flip_direction(const Eigen::MatrixXd& DP, Eigen::VectorXd& v, double& mu) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(DP);
+  Eigen::Index best = -1;
+  for (Eigen::Index i = 0; i < DP.rows(); ++i) {
+    if (std::abs(es.eigenvalues()[i].imag()) > 1e-8) continue;
+    if (best < 0 || std::abs(es.eigenvalues()[i].real() + 1) < std::abs(es.eigenvalues()[best].real() + 1))
+      best = i;
+  }
+  if (best < 0) return false;
+  mu = es.eigenvalues()[best].real();
+  v = es.eigenvectors().col(best).real().normalized();
+  return true;
+}
+
+}  // namespace
+
+BranchSwitch switch_at_period_doubling(std::shared_ptr<const HybridModel> base,
+                                       const Bifurcation& pd, const Eigen::VectorXd& p0,
+                                       int index, int k, double direction,
+                                       const IntegratorOptions& integrator) {
+  BranchSwitch out;
+  out.cycle_steps = 2 * k;
+  const auto k_model = k > 1 ? std::make_shared<RepeatedStepModel>(base, k) : base;
+  const auto doubled = std::make_shared<RepeatedStepModel>(base, 2 * k);
+  Eigen::VectorXd p = p0;
+  p[index] = pd.point.parameter;
+  const StepResult step = simulate_step(*k_model, pd.point.x, p, integrator, Sensitivity::kState);
+  Eigen::VectorXd v;
+  double mu = 0.0;
+  if (!step.completed() || !flip_direction(step.dP_dx, v, mu)) {
+    out.message = "no real multiplier near -1 at the period doubling";
+    return out;
+  }
+  // The doubled cycle's amplitude grows like sqrt(|lambda - lambda*|): small nudges of the
+  // parameter with perturbations of matching size, on the continuation's side first.
+  double best = std::numeric_limits<double>::infinity();
+  for (double dl : {1e-4, 3e-4, -1e-4, -3e-4}) {
+    if (out.ok) break;  // a side that works is kept
+    for (double eps : {3e-3, -3e-3, 1e-2, -1e-2, 3e-2, -3e-2}) {
+      Eigen::VectorXd q = p;
+      q[index] = pd.point.parameter + direction * dl;
+      const Eigen::VectorXd guess = pd.point.x + eps * v;
+      const auto fp = find_fixed_point_newton(*doubled, guess, q, NewtonOptions{}, integrator);
+      if (!fp.converged()) continue;
+      if (minimal_period(*base, fp.x, q, 2 * k, 1e-7, integrator) != 2 * k) continue;
+      const Stability s = analyze_stability(*doubled, fp.x, q, fp.dP_dx);
+      double distance = std::numeric_limits<double>::infinity();
+      for (Eigen::Index i = 0; i < s.section_multipliers.size(); ++i)
+        distance = std::min(distance, std::abs(s.section_multipliers[i] - 1.0));
+      if (distance >= best) continue;
+      best = distance;
+      out.ok = true;
+      out.x = fp.x;
+      out.parameter = q[index];
+      out.message = "period-" + std::to_string(2 * k) + " gait at " + format_number(q[index]) +
+                    " (flip multiplier at the doubling " + format_number(mu) +
+                    "; its multiplier nearest +1 is " + format_number(1.0 - distance) + " away)";
+    }
+  }
+  if (out.ok) return out;
+  out.message = "no period-" + std::to_string(2 * k) + " gait found next to the period doubling";
+  return out;
+}
+
+FixedPointResult find_period_k_gait(std::shared_ptr<const HybridModel> base,
+                                    const Eigen::VectorXd& guess, const Eigen::VectorXd& p, int k,
+                                    const NewtonOptions& newton, const IntegratorOptions& integrator) {
+  const auto model = k > 1 ? std::make_shared<RepeatedStepModel>(base, k) : base;
+  FixedPointResult fp = find_fixed_point_newton(*model, guess, p, newton, integrator);
+  if (!fp.converged() || k == 1) return fp;
+  const int d = minimal_period(*base, fp.x, p, k, 1e-7, integrator);
+  if (d == k) return fp;
+  // A period-d gait traversed k/d times: restart along its flip direction.
+  const auto d_model = d > 1 ? std::make_shared<RepeatedStepModel>(base, d) : base;
+  const StepResult step = simulate_step(*d_model, fp.x, p, integrator, Sensitivity::kState);
+  Eigen::VectorXd v;
+  double mu = 0.0;
+  if (step.completed() && flip_direction(step.dP_dx, v, mu)) {
+    for (double eps : {1e-2, -1e-2, 3e-2, -3e-2, 1e-1, -1e-1}) {
+      FixedPointResult retry = find_fixed_point_newton(*model, fp.x + eps * v, p, newton, integrator);
+      if (retry.converged() && minimal_period(*base, retry.x, p, k, 1e-7, integrator) == k) {
+        retry.message += "; the first solve gave a period-" + std::to_string(d) +
+                         " gait; restarted along its multiplier " + format_number(mu);
+        return retry;
+      }
+    }
+  }
+  fp.status = SolveStatus::kGuessFailed;
+  fp.message = "the " + std::to_string(k) + "-step solve converged to a period-" +
+               std::to_string(d) + " gait traversed " + std::to_string(k / d) +
+               " times, and none was found along its flip direction (multiplier " +
+               format_number(mu) + ")";
+  return fp;
+}
+
+}  // namespace gaitcycle
