@@ -365,6 +365,7 @@ bool flip_direction(const Eigen::MatrixXd& DP, Eigen::VectorXd& v, double& mu) {
   }
   if (best < 0) return false;
   mu = es.eigenvalues()[best].real();
+  if (std::abs(mu + 1.0) > 0.5) return false;  // no multiplier near -1: nothing flips
   v = es.eigenvectors().col(best).real().normalized();
   return true;
 }
@@ -444,9 +445,9 @@ FixedPointResult find_period_k_gait(std::shared_ptr<const HybridModel> base,
   }
   fp.status = SolveStatus::kGuessFailed;
   fp.message = "the " + std::to_string(k) + "-step solve converged to a period-" +
-               std::to_string(d) + " gait traversed " + std::to_string(k / d) +
-               " times, and none was found along its flip direction (multiplier " +
-               format_number(mu) + ")";
+               std::to_string(d) + " gait traversed " + std::to_string(k / d) + " times, and " +
+               (mu != 0.0 ? "none was found along its flip direction (multiplier " + format_number(mu) + ")"
+                          : std::string("it has no multiplier near -1 to leave it by"));
   return fp;
 }
 

@@ -110,7 +110,7 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
   }
   const Fields top(doc, "", source);
   top.only({"description", "model", "params", "guess", "integrator", "newton", "shooting",
-            "ipopt", "search", "ivp"});
+            "ipopt", "search", "ivp", "continuation"});
   if (!top.has("model")) top.fail("model", "is missing (accepted: a registered model name)");
 
   Problem problem;
@@ -251,6 +251,36 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
     o.period = f.number("period", o.period);
   }
   validate_in_file(problem.ivp, source);
+
+  if (top.has("continuation")) {
+    const Fields f = top.child("continuation");
+    f.only({"param", "from", "to", "step", "min_step", "max_step", "method", "cycle_steps",
+            "cascade"});
+    for (const char* key : {"param", "from", "to"})
+      if (!f.has(key)) f.fail(f.name(key), "is missing");
+    ContinuationOptions o;
+    o.parameter = f.text("param");
+    o.from = f.number("from", 0.0);
+    o.to = f.number("to", 0.0);
+    o.step = f.number("step", o.step);
+    o.min_step = f.number("min_step", o.min_step);
+    o.max_step = f.number("max_step", o.max_step);
+    if (f.has("method")) {
+      const std::string m = f.text("method");
+      if (m != "arclength" && m != "natural")
+        f.fail(f.name("method"), "= \"" + m + "\": accepted: arclength, natural");
+      o.method = m == "natural" ? ContinuationMethod::kNatural : ContinuationMethod::kArclength;
+    }
+    o.cycle_steps = f.integer("cycle_steps", o.cycle_steps);
+    problem.cascade = f.integer("cascade", o.cycle_steps);
+    try {
+      o.validate();
+      parameter_index(info.parameters, o.parameter, info.name);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(source + ": 'continuation': " + e.what());
+    }
+    problem.continuation = o;
+  }
   return problem;
 }
 

@@ -13,6 +13,7 @@ add_executable(gaitcycle_tests
   test_shooting.cpp
   test_table_one.cpp
   test_gait_search.cpp
+  test_continuation.cpp
   test_cli.cpp
 )
 target_include_directories(gaitcycle_tests PRIVATE

@@ -49,6 +49,15 @@ int lines(const std::string& s) {
   return n;
 }
 
+// One line on stderr naming the problem, nothing on stdout, the given exit code.
+void expect_error(const std::string& args, int code, const std::string& part) {
+  const CliRun r = run(args);
+  EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
+  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(r.out, "") << args;
+}
+
 TEST(Cli, FindSimplestJson) {
   const CliRun r = run("find " + problem("simplest.json") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -111,6 +120,59 @@ TEST(Cli, FindAllWithoutAGuess) {
   EXPECT_NE(uphill.err.find("no period-one gait found: 48 local searches"), std::string::npos) << uphill.err;
 }
 
+TEST(Cli, ContinueFollowsTheCascade) {
+  const std::string csv = temp_path("cascade.csv");
+  const CliRun r = run("continue " + problem("simplest_cascade.json") + " --to 0.018 --out " + csv + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["branches"].size(), 3u);  // period 1, 2, 4 by slope 0.018
+  EXPECT_EQ(j["branches"][0]["cycle_steps"], 1);
+  EXPECT_EQ(j["branches"][1]["cycle_steps"], 2);
+  EXPECT_EQ(j["branches"][2]["cycle_steps"], 4);
+  const auto& pd = j["branches"][0]["bifurcations"][0];
+  EXPECT_EQ(pd["type"], "period_doubling");
+  EXPECT_NEAR(pd["parameter"].get<double>(), 0.0150884380, 1e-8);
+  EXPECT_NEAR(pd["eigenvalues"][0][0].get<double>(), -1.0, 1e-6);
+  EXPECT_NEAR(j["branches"][1]["bifurcations"][0]["parameter"].get<double>(), 0.0176693749, 1e-8);
+  EXPECT_EQ(j["branches"][1]["points"][0]["step_periods"].size(), 2u);
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.rfind("branch,cycle_steps,gamma,theta_st,phi,theta_st_dot,phi_dot,period,"
+                       "max_abs_multiplier,stable,mu0_re,mu0_im", 0), 0u);
+}
+
+TEST(Cli, ContinueTableTwoAndFlags) {
+  const CliRun r = run("continue " + problem("table2_curved_radius.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("period-1 branch: reached_end: reached r = 0.15"), std::string::npos) << r.out;
+  const CliRun flags = run("continue " + problem("simplest.json") +
+                           " --param gamma --from 0.009 --to 0.01 --method natural --json");
+  ASSERT_EQ(flags.exit_code, 0) << flags.err;
+  EXPECT_EQ(nlohmann::json::parse(flags.out)["branches"][0]["points"].back()["parameter"], 0.01);
+  expect_error("continue " + problem("simplest.json"), 2, "give --param, --from and --to");
+  expect_error("continue " + problem("simplest.json") + " --param slope --from 0 --to 1", 2,
+               "unknown parameter 'slope'");
+  expect_error("continue " + problem("simplest.json") + " --param gamma --from 0.009 --to 0.01 --method euler",
+               2, "--method 'euler': accepted: arclength, natural");
+}
+
+TEST(Cli, FindPeriodTwoGait) {
+  const std::string file = temp_path("period2.json");
+  std::ofstream(file) << R"({"model": "simplest", "params": {"gamma": 0.016},
+                             "guess": {"state": [0.2405, 0.481, -0.2338, -0.0265], "period": 3.9}})";
+  for (const char* solver : {"newton", "ipopt"}) {
+    const CliRun r = run("find " + file + " --cycle-steps 2 --solver " + solver + " --json");
+    ASSERT_EQ(r.exit_code, 0) << solver << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["cycle_steps"], 2);
+    ASSERT_EQ(j["section_states"].size(), 2u);
+    ASSERT_EQ(j["step_periods"].size(), 2u);
+    EXPECT_GT(std::abs(j["section_states"][0][0].get<double>() - j["section_states"][1][0].get<double>()), 1e-3);
+    EXPECT_NEAR(j["period"].get<double>(),
+                j["step_periods"][0].get<double>() + j["step_periods"][1].get<double>(), 1e-9);
+    EXPECT_TRUE(j["stable"].get<bool>()) << solver;  // the period-2 gait is stable at 0.016
+  }
+}
+
 TEST(Cli, UnconvergedIpoptIsNoGait) {
   const std::string file = temp_path("one_iteration.json");
   std::ofstream(file) << R"({"model": "simplest", "guess": {"state": [0.24, 0.48, -0.24, -0.019],
@@ -152,15 +214,6 @@ TEST(Cli, SimulatedFallIsAResultNotAnError) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("FALL after 0 complete steps: step 0: fell forward"), std::string::npos)
       << r.out;
-}
-
-// One line on stderr naming the problem, nothing on stdout, the given exit code.
-void expect_error(const std::string& args, int code, const std::string& part) {
-  const CliRun r = run(args);
-  EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
-  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
-  EXPECT_EQ(r.out, "") << args;
 }
 
 TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {

@@ -30,6 +30,7 @@
 
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/model_registry.hpp"
+#include "gaitcycle/continuation.hpp"
 #include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/warm_start.hpp"
@@ -50,6 +51,10 @@ struct Problem {
   ShootingOptions shooting;  ///< includes the "ipopt" pass-through options
   SearchOptions search;      ///< the global search (--warm-start search, --all)
   IvpOptions ivp;            ///< the paper's IVP warm start (--warm-start ivp)
+  /// `gaitcycle continue` defaults ("continuation": {"param", "from", "to", "step",
+  /// "min_step", "max_step", "method", "cycle_steps", "cascade"}); flags override them.
+  std::optional<ContinuationOptions> continuation;
+  int cascade = 1;
 };
 
 /// Parameter overrides (e.g. from `--set NAME=VALUE`), applied after the file's values.

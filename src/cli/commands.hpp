@@ -2,6 +2,7 @@
 // The gaitcycle subcommands. Each returns the process exit code; InvalidInput propagates
 // to main, which prints it as one line.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,16 +32,16 @@ struct SimulateArgs {
 };
 int run_simulate(const SimulateArgs& args);
 
-struct ContinueArgs {
+struct ContinueArgs {  ///< unset (empty / NaN / 0) fields come from the problem file
   std::string problem;
   std::vector<std::string> sets;
   std::string state;
   std::string param;
-  double from = 0.0, to = 0.0;
-  double step = 0.0, min_step = 0.0, max_step = 0.0;  ///< 0: defaults
-  std::string method = "arclength";
-  int cycle_steps = 1;
-  int cascade = 1;  ///< follow period doublings up to this many steps per cycle
+  double from = std::numeric_limits<double>::quiet_NaN(), to = std::numeric_limits<double>::quiet_NaN();
+  double step = 0.0, min_step = 0.0, max_step = 0.0;
+  std::string method;
+  int cycle_steps = 0;
+  int cascade = 0;  ///< follow period doublings up to this many steps per cycle
   std::string out;
   bool json = false;
 };

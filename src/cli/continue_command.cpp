@@ -1,3 +1,4 @@
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -52,9 +53,17 @@ std::string branches_csv(const Problem& problem, const std::vector<FollowedBranc
 
 }  // namespace
 
-int run_continue(const ContinueArgs& args) {
-  Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
-  ContinuationOptions options;
+int run_continue(const ContinueArgs& flags) {
+  Problem problem = load_problem_file(flags.problem, cli_registry(), parse_overrides(flags.sets));
+  // The file's "continuation" section, overridden by the flags given.
+  ContinuationOptions options = problem.continuation.value_or(ContinuationOptions{});
+  ContinueArgs args = flags;
+  if (args.param.empty()) args.param = options.parameter;
+  if (std::isnan(args.from)) args.from = problem.continuation ? options.from : args.from;
+  if (std::isnan(args.to)) args.to = problem.continuation ? options.to : args.to;
+  if (args.param.empty() || std::isnan(args.from) || std::isnan(args.to))
+    throw InvalidInput(problem.source + ": give --param, --from and --to (or a \"continuation\" "
+                       "section in the problem file)");
   options.parameter = args.param;
   options.from = args.from;
   options.to = args.to;
@@ -65,9 +74,13 @@ int run_continue(const ContinueArgs& args) {
   options.min_step = std::min(options.min_step, options.step);
   if (args.method == "natural")
     options.method = ContinuationMethod::kNatural;
-  else if (args.method != "arclength")
+  else if (args.method == "arclength")
+    options.method = ContinuationMethod::kArclength;
+  else if (!args.method.empty())
     throw InvalidInput("--method '" + args.method + "': accepted: arclength, natural");
-  options.cycle_steps = args.cycle_steps;
+  if (args.cycle_steps != 0) options.cycle_steps = args.cycle_steps;
+  args.cycle_steps = options.cycle_steps;
+  if (args.cascade == 0) args.cascade = std::max(problem.cascade, options.cycle_steps);
   options.validate();
   if (args.cascade < args.cycle_steps || args.cascade > 64)
     throw InvalidInput("--cascade " + std::to_string(args.cascade) +

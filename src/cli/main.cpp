@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
   ContinueArgs cont;
   auto* cont_cmd = app.add_subcommand("continue", "follow a gait as a parameter changes");
   cont_cmd->add_option("problem", cont.problem, "problem file (JSON)")->required();
-  cont_cmd->add_option("--param", cont.param, "parameter to vary, e.g. gamma")->required();
-  cont_cmd->add_option("--from", cont.from, "start value")->required();
-  cont_cmd->add_option("--to", cont.to, "end value")->required();
+  cont_cmd->add_option("--param", cont.param, "parameter to vary, e.g. gamma (or the file's)");
+  cont_cmd->add_option("--from", cont.from, "start value (or the file's)");
+  cont_cmd->add_option("--to", cont.to, "end value (or the file's)");
   cont_cmd->add_option("--step", cont.step, "first step (default 1e-3)");
   cont_cmd->add_option("--min-step", cont.min_step, "smallest step (default 1e-7)");
   cont_cmd->add_option("--max-step", cont.max_step, "largest step (default 2e-2)");
@@ -79,10 +79,7 @@ int main(int argc, char** argv) {
   try {
     if (*find_cmd) return run_find(find);
     if (*sim_cmd) return run_simulate(sim);
-    if (*cont_cmd) {
-      if (cont.cascade < cont.cycle_steps) cont.cascade = cont.cycle_steps;
-      return run_continue(cont);
-    }
+    if (*cont_cmd) return run_continue(cont);
     if (*models_cmd) return run_models(models_json);
   } catch (const gaitcycle::InvalidInput& e) {
     std::cerr << "gaitcycle: error: " << e.what() << "\n";
