@@ -8,3 +8,6 @@ target_link_libraries(bench_fixed_point PRIVATE gaitcycle gaitcycle_walkers benc
 
 add_executable(bench_gait_search bench_gait_search.cpp)
 target_link_libraries(bench_gait_search PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
+
+add_executable(bench_continuation bench_continuation.cpp)
+target_link_libraries(bench_continuation PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
