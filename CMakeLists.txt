@@ -48,7 +48,13 @@ target_link_libraries(gaitcycle
   PRIVATE Boost::boost nlohmann_json::nlohmann_json PkgConfig::IPOPT NLopt::nlopt)
 
 # The walkers that ship with gaitcycle, built on the public interface only.
-add_library(gaitcycle_walkers problems/walkers/builtin_models.cpp)
+add_library(gaitcycle_walkers
+  problems/walkers/builtin_models.cpp
+  problems/walkers/make_simplest.cpp
+  problems/walkers/make_compass.cpp
+  problems/walkers/make_curved.cpp
+  problems/walkers/make_flat.cpp
+)
 target_include_directories(gaitcycle_walkers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/problems/walkers)
 target_link_libraries(gaitcycle_walkers PUBLIC gaitcycle)
 

@@ -1,19 +1,14 @@
 #include "builtin_models.hpp"
 
-#include <memory>
-
-#include "compass_walker.hpp"
-#include "flat_walker.hpp"
-#include "gaitcycle/autodiff_model.hpp"
-#include "simplest_walker.hpp"
+#include "walker_factories.hpp"
 
 namespace gaitcycle::walkers {
 
 void register_builtin_models(ModelRegistry& registry) {
-  registry.add("simplest", [] { return std::make_shared<AutoDiffModel<SimplestWalker>>(); });
-  registry.add("compass", [] { return std::make_shared<AutoDiffModel<CompassWalker>>(); });
-  registry.add("curved", [] { return std::make_shared<AutoDiffModel<CurvedWalker>>(); });
-  registry.add("flat", [] { return std::make_shared<AutoDiffModel<FlatWalker>>(); });
+  registry.add("simplest", make_simplest);
+  registry.add("compass", make_compass);
+  registry.add("curved", make_curved);
+  registry.add("flat", make_flat);
 }
 
 ModelRegistry builtin_registry() {

@@ -1,0 +1,9 @@
+#include "compass_walker.hpp"
+#include "gaitcycle/autodiff_model.hpp"
+#include "walker_factories.hpp"
+
+namespace gaitcycle::walkers {
+
+std::shared_ptr<const HybridModel> make_curved() { return std::make_shared<AutoDiffModel<CurvedWalker>>(); }
+
+}  // namespace gaitcycle::walkers

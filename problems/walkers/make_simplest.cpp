@@ -1,0 +1,9 @@
+#include "simplest_walker.hpp"
+#include "gaitcycle/autodiff_model.hpp"
+#include "walker_factories.hpp"
+
+namespace gaitcycle::walkers {
+
+std::shared_ptr<const HybridModel> make_simplest() { return std::make_shared<AutoDiffModel<SimplestWalker>>(); }
+
+}  // namespace gaitcycle::walkers
