@@ -169,8 +169,9 @@ int run_find(const FindArgs& args) {
       std::cout << j.dump(2) << "\n";
     } else {
       print_gait(std::cout, problem, gait, stability);
-      std::cout << "(a period-" << args.cycle_steps << " gait: the fixed point, period and "
-                << "multipliers are those of the " << args.cycle_steps << "-step map)\n";
+      std::cout << "(the fixed point is the first of the " << args.cycle_steps
+                << " section states; the multipliers are those of the " << args.cycle_steps
+                << "-step map)\n";
       if (!note.empty()) std::cout << note << "\n";
     }
     return kExitOk;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "format.hpp"
+#include "gaitcycle/repeated_step_model.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -95,9 +96,14 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
 
 void print_gait(std::ostream& out, const Problem& problem, const FoundGait& fp,
                 const Stability& stability) {
-  out << problem.model->info().name << " (" << params_text(problem) << ")\n";
-  out << (stability.stable ? "stable" : "unstable") << " period-one gait, period "
-      << fixed(fp.period, 10) << "\n";
+  const auto* cycle = dynamic_cast<const RepeatedStepModel*>(problem.model.get());
+  const int steps = cycle ? cycle->steps() : 1;
+  out << (cycle ? cycle->base().info().name : problem.model->info().name) << " ("
+      << params_text(problem) << ")\n";
+  out << (stability.stable ? "stable" : "unstable") << " period-"
+      << (steps == 1 ? std::string("one") : std::to_string(steps)) << " gait, period "
+      << fixed(fp.period, 10) << (steps > 1 ? " (all " + std::to_string(steps) + " steps)" : "")
+      << "\n";
   out << "fixed point (just after heel strike):\n";
   print_state(out, problem, fp.x);
   out << "multipliers of the step map (by modulus):\n";
