@@ -19,6 +19,30 @@
 namespace gaitcycle {
 namespace {
 
+// A branch point from a completed step from x (with dP/dx).
+BranchPoint branch_point_from_step(const HybridModel& model, const Eigen::VectorXd& x,
+                                   const Eigen::VectorXd& p, double parameter,
+                                   const StepResult& step) {
+  BranchPoint b;
+  b.parameter = parameter;
+  b.x = x;
+  b.period = step.period;
+  const auto* repeated = dynamic_cast<const RepeatedStepModel*>(&model);
+  double start = 0.0;
+  for (std::size_t e = 0; e < step.events.size(); ++e) {
+    if (repeated && !repeated->ends_step(step.events[e].phase)) continue;
+    b.step_periods.push_back(step.events[e].time - start);
+    start = step.events[e].time;
+  }
+  if (step.completed()) {
+    const Stability s = analyze_stability(model, x, p, step.dP_dx);
+    b.multipliers = s.section_multipliers;
+    b.max_abs_multiplier = s.max_abs_multiplier;
+    b.stable = s.stable;
+  }
+  return b;
+}
+
 // The branch in y = (x, lambda): F(y) = P(x; lambda) - x with J = [DP - I, dP/dlambda].
 class Branch {
  public:
@@ -28,19 +52,37 @@ class Branch {
 
   int n() const { return n_; }
 
+  // The last successful evaluation is kept: the corrector ends with one at the converged
+  // point, which the tangent and the branch point then reuse instead of simulating again.
   bool evaluate(const Eigen::VectorXd& y, Eigen::VectorXd& F, Eigen::MatrixXd& J) const {
-    Eigen::VectorXd p = p_;
-    p[index_] = y[n_];
-    const ModelInfo& info = model_.info();
-    if (!info.parameters[index_].accepts(y[n_])) return false;
-    const StepResult step = simulate_step(model_, y.head(n_), p, integrator_,
-                                          Sensitivity::kStateAndParameters);
-    if (!step.completed()) return false;
-    F = step.x_end - y.head(n_);
-    J.resize(n_, n_ + 1);
-    J.leftCols(n_) = step.dP_dx - Eigen::MatrixXd::Identity(n_, n_);
-    J.col(n_) = step.dP_dp.col(index_);
-    return F.allFinite() && J.allFinite();
+    if (!(cached_ && y == cached_y_)) {
+      cached_ = false;
+      const ModelInfo& info = model_.info();
+      if (!info.parameters[index_].accepts(y[n_])) return false;
+      StepResult step = simulate_step(model_, y.head(n_), params(y[n_]), integrator_,
+                                      Sensitivity::kStateAndParameters);
+      if (!step.completed()) return false;
+      cached_F_ = step.x_end - y.head(n_);
+      cached_J_.resize(n_, n_ + 1);
+      cached_J_.leftCols(n_) = step.dP_dx - Eigen::MatrixXd::Identity(n_, n_);
+      cached_J_.col(n_) = step.dP_dp.col(index_);
+      if (!(cached_F_.allFinite() && cached_J_.allFinite())) return false;
+      cached_step_ = std::move(step);
+      cached_y_ = y;
+      cached_ = true;
+    }
+    F = cached_F_;
+    J = cached_J_;
+    return true;
+  }
+
+  /// The branch point at y (simulated unless y was the last point evaluated).
+  BranchPoint point(const Eigen::VectorXd& y) const {
+    Eigen::VectorXd F;
+    Eigen::MatrixXd J;
+    if (evaluate(y, F, J))
+      return branch_point_from_step(model_, y.head(n_), params(y[n_]), y[n_], cached_step_);
+    return make_branch_point(model_, y.head(n_), params(y[n_]), y[n_], integrator_);
   }
 
   /// Newton on F = 0 with the parameter fixed (natural), or on [F; t.(y - y_pred)] = 0.
@@ -102,6 +144,10 @@ class Branch {
   int index_;
   const IntegratorOptions& integrator_;
   int n_;
+  mutable bool cached_ = false;
+  mutable Eigen::VectorXd cached_y_, cached_F_;
+  mutable Eigen::MatrixXd cached_J_;
+  mutable StepResult cached_step_;
 };
 
 // The three test functions of a branch point's section multipliers.
@@ -169,25 +215,8 @@ void ContinuationOptions::validate() const {
 BranchPoint make_branch_point(const HybridModel& model, const Eigen::VectorXd& x,
                               const Eigen::VectorXd& p, double parameter,
                               const IntegratorOptions& integrator) {
-  const StepResult step = simulate_step(model, x, p, integrator, Sensitivity::kState);
-  BranchPoint b;
-  b.parameter = parameter;
-  b.x = x;
-  b.period = step.period;
-  const auto* repeated = dynamic_cast<const RepeatedStepModel*>(&model);
-  double start = 0.0;
-  for (std::size_t e = 0; e < step.events.size(); ++e) {
-    if (repeated && !repeated->ends_step(step.events[e].phase)) continue;
-    b.step_periods.push_back(step.events[e].time - start);
-    start = step.events[e].time;
-  }
-  if (step.completed()) {
-    const Stability s = analyze_stability(model, x, p, step.dP_dx);
-    b.multipliers = s.section_multipliers;
-    b.max_abs_multiplier = s.max_abs_multiplier;
-    b.stable = s.stable;
-  }
-  return b;
+  return branch_point_from_step(model, x, p, parameter,
+                                simulate_step(model, x, p, integrator, Sensitivity::kState));
 }
 
 ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
@@ -218,7 +247,7 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
     return result;
   };
   auto record = [&](const Eigen::VectorXd& y) {
-    result.points.push_back(make_branch_point(*model, y.head(n), branch.params(y[n]), y[n], integrator));
+    result.points.push_back(branch.point(y));
   };
 
   Eigen::VectorXd y(n + 1);
@@ -242,15 +271,14 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
     auto tau = [&](double s) {
       Eigen::VectorXd ys;
       if (!point_at(s, ys)) throw std::runtime_error("corrector failed while locating");
-      const BranchPoint b = make_branch_point(*model, ys.head(n), branch.params(ys[n]), ys[n], integrator);
-      return test_functions(b.multipliers)[kind];
+      return test_functions(branch.point(ys).multipliers)[kind];
     };
     std::uintmax_t iterations = 60;
     const auto bracket = boost::math::tools::toms748_solve(
         tau, 0.0, s_end, [](double a, double b) { return std::abs(b - a) <= 1e-9; }, iterations);
     Eigen::VectorXd ys;
     if (!point_at(0.5 * (bracket.first + bracket.second), ys)) return false;
-    const BranchPoint b = make_branch_point(*model, ys.head(n), branch.params(ys[n]), ys[n], integrator);
+    const BranchPoint b = branch.point(ys);
     if (!confirms(kind, b.multipliers)) return false;
     result.bifurcations.push_back({kind == 0   ? BifurcationType::kFold
                                    : kind == 1 ? BifurcationType::kPeriodDoubling
