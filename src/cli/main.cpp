@@ -7,6 +7,18 @@
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
 
+namespace {
+
+// `--set NAME=VALUE`, repeatable, one value per occurrence (so it never swallows the
+// positional problem file).
+void add_set_option(CLI::App& command, std::vector<std::string>& sets) {
+  command.add_option("--set", sets, "override a parameter: NAME=VALUE (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace gaitcycle::cli;
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
@@ -15,9 +27,7 @@ int main(int argc, char** argv) {
   FindArgs find;
   auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess");
   find_cmd->add_option("problem", find.problem, "problem file (JSON)")->required();
-  find_cmd->add_option("--set", find.sets, "override a parameter: NAME=VALUE (repeatable)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_set_option(*find_cmd, find.sets);
   find_cmd->add_option("--state", find.state, "initial guess x1,x2,... (overrides guess.state)");
   find_cmd->add_option("--solver", find.solver,
                        "ipopt (multiple shooting, default) or newton (on the step map)");
@@ -36,9 +46,7 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--steps", sim.steps, "number of steps (default 10)");
   sim_cmd->add_option("--state", sim.state, "initial state x1,x2,... (default guess.state)");
   sim_cmd->add_option("--out", sim.out, "write the trajectory as CSV: time,step,phase,state");
-  sim_cmd->add_option("--set", sim.sets, "override a parameter: NAME=VALUE (repeatable)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_set_option(*sim_cmd, sim.sets);
   sim_cmd->add_flag("--json", sim.json, "print the summary as one JSON object");
 
   ContinueArgs cont;
@@ -55,9 +63,7 @@ int main(int argc, char** argv) {
   cont_cmd->add_option("--cascade", cont.cascade,
                        "switch onto period-doubled branches up to this period (default: off)");
   cont_cmd->add_option("--state", cont.state, "start guess x1,x2,... (default guess.state)");
-  cont_cmd->add_option("--set", cont.sets, "override a parameter: NAME=VALUE (repeatable)")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  add_set_option(*cont_cmd, cont.sets);
   cont_cmd->add_option("--out", cont.out, "write the branch points as CSV");
   cont_cmd->add_flag("--json", cont.json, "print the branches as one JSON object");
 
