@@ -38,6 +38,7 @@
 #include <type_traits>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "gaitcycle/autodiff_jacobian.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 
@@ -150,31 +151,16 @@ class AutoDiffModel final : public HybridModel {
 
   void flow(int phase, const double* x, const double* p, double* dx, double* dfdx,
             double* dfdp) const override {
-    if (dfdp) {
-      Jacobian<N + M>(x, p, dx, dfdx, dfdp, [phase](const auto& xs, const auto& ps) {
-        return Walker::flow(phase, xs, ps);
-      });
-    } else if (dfdx) {
-      Jacobian<N>(x, p, dx, dfdx, nullptr, [phase](const auto& xs, const auto& ps) {
-        return Walker::flow(phase, xs, ps);
-      });
-    } else {
-      Eigen::Map<State<double>> out(dx);
-      out = Walker::flow(phase, AsState(x), AsParams(p));
-    }
+    autodiff::vector_jacobian<N, M>(x, p, dx, dfdx, dfdp, [phase](const auto& xs, const auto& ps) {
+      return Walker::flow(phase, xs, ps);
+    });
   }
 
   double guard(int phase, const double* x, const double* p, double* dgdx,
                double* dgdp) const override {
-    if (!dgdx && !dgdp) return Walker::guard(phase, AsState(x), AsParams(p));
-    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N + M, 1>>;
-    State<AD> xs;
-    Params<AD> ps;
-    Seed(x, p, xs, ps);
-    const AD g = Walker::guard(phase, xs, ps);
-    for (int i = 0; i < N && dgdx; ++i) dgdx[i] = g.derivatives()[i];
-    for (int j = 0; j < M && dgdp; ++j) dgdp[j] = g.derivatives()[N + j];
-    return g.value();
+    return autodiff::scalar_jacobian<N, M>(x, p, dgdx, dgdp, [phase](const auto& xs, const auto& ps) {
+      return Walker::guard(phase, xs, ps);
+    });
   }
 
   /// Walker::guard_direction(phase).
@@ -188,12 +174,7 @@ class AutoDiffModel final : public HybridModel {
 
   void reset(int phase, const double* x, const double* p, double* xplus, double* dRdx,
              double* dRdp) const override {
-    if (!dRdx && !dRdp) {
-      Eigen::Map<State<double>> out(xplus);
-      out = Walker::reset(phase, AsState(x), AsParams(p));
-      return;
-    }
-    Jacobian<N + M>(x, p, xplus, dRdx, dRdp, [phase](const auto& xs, const auto& ps) {
+    autodiff::vector_jacobian<N, M>(x, p, xplus, dRdx, dRdp, [phase](const auto& xs, const auto& ps) {
       return Walker::reset(phase, xs, ps);
     });
   }
@@ -225,8 +206,7 @@ class AutoDiffModel final : public HybridModel {
       using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
       State<AD> xa;
       Params<AD> pa;
-      for (int i = 0; i < N; ++i) xa[i] = AD(x[i], Eigen::Matrix<double, 1, 1>(f[i]));
-      for (int j = 0; j < M; ++j) pa[j] = AD(p[j], Eigen::Matrix<double, 1, 1>::Zero());
+      autodiff::seed_direction<N, M>(x, p, f.data(), xa, pa);
       const CenterOfMass<AD> com = Walker::center_of_mass(phase, xa, pa);
       for (int i = 0; i < 2; ++i) {
         out.com[i] = com.position[i].value();
@@ -274,17 +254,10 @@ class AutoDiffModel final : public HybridModel {
   bool warm_start_guard(int phase, const double* x, const double* p, double* value,
                         double* dgdx) const override {
     if constexpr (HasWarmStartGuard<Walker>::value) {
-      if (!dgdx) {
-        *value = Walker::warm_start_guard(phase, AsState(x), AsParams(p));
-        return true;
-      }
-      using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-      State<AD> xs;
-      Params<AD> ps;
-      Seed(x, p, xs, ps);
-      const AD g = Walker::warm_start_guard(phase, xs, ps);
-      *value = g.value();
-      for (int i = 0; i < N; ++i) dgdx[i] = g.derivatives()[i];
+      *value = autodiff::scalar_jacobian<N, M>(x, p, dgdx, nullptr,
+                                               [phase](const auto& xs, const auto& ps) {
+                                                 return Walker::warm_start_guard(phase, xs, ps);
+                                               });
       return true;
     } else {
       (void)phase, (void)x, (void)p, (void)value, (void)dgdx;
@@ -307,35 +280,6 @@ class AutoDiffModel final : public HybridModel {
  private:
   static State<double> AsState(const double* x) { return Eigen::Map<const State<double>>(x); }
   static Params<double> AsParams(const double* p) { return Eigen::Map<const Params<double>>(p); }
-
-  // Seeds the first N derivative directions with x and, if D == N + M, the next M with p.
-  template <class AD>
-  static void Seed(const double* x, const double* p, State<AD>& xs, Params<AD>& ps) {
-    constexpr int D = AD::DerType::RowsAtCompileTime;
-    using Der = Eigen::Matrix<double, D, 1>;
-    for (int i = 0; i < N; ++i) xs[i] = AD(x[i], D, i);
-    for (int j = 0; j < M; ++j)
-      ps[j] = (D == N + M) ? AD(p[j], D, N + j) : AD(p[j], Der::Zero());
-  }
-
-  // Evaluates a vector function F(x, p) -> State and its Jacobians with D directions.
-  template <int D, class F>
-  static void Jacobian(const double* x, const double* p, double* value, double* dx, double* dp,
-                       const F& fn) {
-    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>;
-    State<AD> xs;
-    Params<AD> ps;
-    Seed(x, p, xs, ps);
-    const State<AD> out = fn(xs, ps);
-    Eigen::Map<Eigen::Matrix<double, N, N>> jx(dx);
-    for (int i = 0; i < N; ++i) {
-      value[i] = out[i].value();
-      if (dx) jx.row(i) = out[i].derivatives().template head<N>().transpose();
-      if constexpr (D == N + M) {
-        for (int j = 0; j < M && dp; ++j) dp[i + N * j] = out[i].derivatives()[N + j];
-      }
-    }
-  }
 
   ModelInfo info_;
 };
