@@ -22,6 +22,18 @@
 // an accepted step, so steps that are never interpolated cost 12 evaluations, like
 // dop853.f with IOUT < 2.
 //
+// Additions for gaitcycle (none changes a step of dop853.f when unused):
+//  - set_error_components(k): the error norm over the first k components only (the
+//    model's state when sensitivities ride along: the accepted steps are then those of the
+//    state alone, whatever else is carried; dop853.f's RMS then divides by k, not n);
+//  - set_max_norm(true): the error estimates' max norm over those components instead of
+//    dop853.f's root mean square (odeint's norm; stricter by up to sqrt(k));
+//  - set_end_time(t_end): steps are shortened to land on t_end exactly, as dop853.f does
+//    at XEND (h = t_end - t once t + 1.01 h passes it);
+//  - current_derivative() / previous_derivative(): f at the ends of the last accepted step
+//    (its stages 13 and 1, evaluated anyway: FSAL), e.g. for a guard's rate;
+//  - calc_state(t, out, count): the interpolant of the first count components only.
+//
 // Failures throw std::runtime_error (naming the time and the step number): the step size
 // below 16 eps |t| (or not finite), or more than kMaxConsecutiveRejections rejections in a
 // row.
@@ -252,6 +264,17 @@ class Dop853DenseOutput {
       throw std::invalid_argument("Dop853DenseOutput: tolerances must be >= 0, not both 0");
   }
 
+  /// Error control on components [0, count) only (0: all, the default). Call before
+  /// initialize or between steps.
+  void set_error_components(std::size_t count) { error_components_ = count; }
+
+  /// The max norm of the scaled error estimates instead of their root mean square (the
+  /// default, dop853.f's): err5 and err3 of dop853.f's estimate become max |e_i / sk_i|.
+  void set_max_norm(bool max_norm) { max_norm_ = max_norm; }
+
+  /// Steps end on t_end exactly when they would pass it (+-infinity: no end, the default).
+  void set_end_time(double t_end) { t_end_ = t_end; }
+
   /// Starts at (t0, x0); the first trial step is dt0 (its sign is the direction), bounded
   /// by max_dt. Sizes every buffer: nothing is allocated afterwards.
   void initialize(const State& x0, double t0, double dt0) {
@@ -311,10 +334,15 @@ class Dop853DenseOutput {
     State& k12 = k_[11];
     State& k13 = k_[12];
     State& xn = x_trial_;
+    const std::size_t ne =
+        error_components_ == 0 ? n : std::min(error_components_, n);
     int rejections = 0;
     while (true) {
-      const double h = h_;
       const double t = t_;
+      // dop853.f at XEND: a step that would pass the end (or stop just short of it) ends on it.
+      const bool last = std::isfinite(t_end_) && (t + 1.01 * h_ - t_end_) * h_ > 0.0;
+      if (last) h_ = t_end_ - t;
+      const double h = h_;
       if (!std::isfinite(h) || std::abs(h) < 16.0 * std::numeric_limits<double>::epsilon() *
                                                     std::abs(t))
         fail("step size underflow (h = " + format(h) + ")");
@@ -349,7 +377,7 @@ class Dop853DenseOutput {
         y[i] = x[i] + h * (a111 * k1[i] + a114 * k4[i] + a115 * k5[i] + a116 * k6[i] +
                            a117 * k7[i] + a118 * k8[i] + a119 * k9[i] + a1110 * k10[i]);
       system(y, k11, t + c11 * h);
-      const double t_new = t + h;
+      const double t_new = last ? t_end_ : t + h;
       for (std::size_t i = 0; i < n; ++i)
         y[i] = x[i] + h * (a121 * k1[i] + a124 * k4[i] + a125 * k5[i] + a126 * k6[i] +
                            a127 * k7[i] + a128 * k8[i] + a129 * k9[i] + a1210 * k10[i] +
@@ -358,7 +386,7 @@ class Dop853DenseOutput {
 
       // 8th-order solution and the two error estimates (dop853.f, loop 41).
       double err5 = 0.0, err3 = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < ne; ++i) {
         const double slope = b1 * k1[i] + b6 * k6[i] + b7 * k7[i] + b8 * k8[i] + b9 * k9[i] +
                              b10 * k10[i] + b11 * k11[i] + b12 * k12[i];
         xn[i] = x[i] + h * slope;
@@ -366,12 +394,22 @@ class Dop853DenseOutput {
         const double e3 = slope - bhh1 * k1[i] - bhh2 * k9[i] - bhh3 * k12[i];
         const double e5 = er1 * k1[i] + er6 * k6[i] + er7 * k7[i] + er8 * k8[i] + er9 * k9[i] +
                           er10 * k10[i] + er11 * k11[i] + er12 * k12[i];
-        err3 += (e3 / sk) * (e3 / sk);
-        err5 += (e5 / sk) * (e5 / sk);
+        if (max_norm_) {
+          err3 = std::max(err3, (e3 / sk) * (e3 / sk));
+          err5 = std::max(err5, (e5 / sk) * (e5 / sk));
+        } else {
+          err3 += (e3 / sk) * (e3 / sk);
+          err5 += (e5 / sk) * (e5 / sk);
+        }
       }
+      for (std::size_t i = ne; i < n; ++i)  // carried along, not error-controlled
+        xn[i] = x[i] + h * (b1 * k1[i] + b6 * k6[i] + b7 * k7[i] + b8 * k8[i] + b9 * k9[i] +
+                            b10 * k10[i] + b11 * k11[i] + b12 * k12[i]);
       double deno = err5 + 0.01 * err3;
       if (deno <= 0.0) deno = 1.0;
-      const double err = std::abs(h) * err5 * std::sqrt(1.0 / (static_cast<double>(n) * deno));
+      // (With the max norm the squares' maxima play the sums' part, over one component.)
+      const double count = max_norm_ ? 1.0 : static_cast<double>(ne);
+      const double err = std::abs(h) * err5 * std::sqrt(1.0 / (count * deno));
 
       if (err <= 1.0) {  // accepted (a NaN error never is)
         const double fac11 = std::pow(err, kExpo1);
@@ -416,12 +454,20 @@ class Dop853DenseOutput {
   /// been formed (its stages are gone).
   template <class StateOut>
   void calc_state(double t, StateOut& out) const {
+    calc_state(t, out, n_);
+  }
+
+  /// calc_state for the components [0, count) only (count <= the state's size), e.g. the
+  /// model's state without the sensitivities carried with it.
+  template <class StateOut>
+  void calc_state(double t, StateOut& out, std::size_t count) const {
+    const std::size_t n = std::min(count, n_);
     if (t == t_) {
-      for (std::size_t i = 0; i < n_; ++i) out[i] = x_[i];
+      for (std::size_t i = 0; i < n; ++i) out[i] = x_[i];
       return;
     }
     if (t == t_old_) {
-      for (std::size_t i = 0; i < n_; ++i) out[i] = x_old_[i];
+      for (std::size_t i = 0; i < n; ++i) out[i] = x_old_[i];
       return;
     }
     if (!dense_ready_) {
@@ -431,13 +477,27 @@ class Dop853DenseOutput {
     }
     const double s = (t - t_old_) / step_h_;
     const double s1 = 1.0 - s;
-    for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       const double conpar = cont_[3][i] + s * (cont_[4][i] + s1 * (cont_[5][i] + s * cont_[6][i]));
       out[i] = x_old_[i] +
                s * (cont_[0][i] + s1 * (cont_[1][i] + s * (cont_[2][i] + s1 * conpar)));
     }
   }
 
+  /// f(current_time(), current_state()): stage 13 of the last accepted step (FSAL), valid
+  /// from its acceptance to the next do_step.
+  const State& current_derivative() const {
+    if (!k1_in_k13_) throw std::logic_error("Dop853DenseOutput: no accepted step yet");
+    return k_[12];
+  }
+  /// f(previous_time(), previous_state()): stage 1 of the last accepted step, valid as
+  /// current_derivative().
+  const State& previous_derivative() const {
+    if (!k1_in_k13_) throw std::logic_error("Dop853DenseOutput: no accepted step yet");
+    return k_[0];
+  }
+
+  /// The state at current_time().
   const State& current_state() const { return x_; }
   double current_time() const { return t_; }
   const State& previous_state() const { return x_old_; }
@@ -536,6 +596,9 @@ class Dop853DenseOutput {
   }
 
   double abs_tol_, rel_tol_, max_dt_;
+  std::size_t error_components_ = 0;  // 0: all
+  bool max_norm_ = false;
+  double t_end_ = std::numeric_limits<double>::infinity();
   std::size_t n_ = 0;
   State x_{}, x_old_{}, x_trial_{};
   mutable State y_stage_{};

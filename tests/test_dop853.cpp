@@ -409,6 +409,106 @@ TEST(Dop853, DynamicStateMatchesFixedSizeStateAndAllocatesNothingAfterInitialize
   EXPECT_EQ(g_allocations, before);
 }
 
+// ---- gaitcycle's additions ---------------------------------------------------------------
+
+// The Arenstorf orbit with four more components carried along, e' = 30 e + x (fast growth,
+// which would dominate any norm that saw them).
+struct ArenstorfCarrying {
+  template <class S>
+  void operator()(const S& y, S& dy, double t) const {
+    Arenstorf{}(y, dy, t);
+    for (int i = 4; i < 8; ++i) dy[i] = 30.0 * y[i] + y[i - 4];
+  }
+};
+using A8 = std::array<double, 8>;
+
+TEST(Dop853, ErrorOnTheLeadingComponentsIgnoresTheOthers) {
+  // With set_error_components(4) the steps are those of the orbit alone, bit for bit,
+  // whatever rides along (as the variational equations in phase_integrator.cpp do).
+  for (const bool max_norm : {false, true}) {
+    Dop853DenseOutput<A4> alone(1e-9, 1e-9);
+    Dop853DenseOutput<A8> carrying(1e-9, 1e-9);
+    alone.set_max_norm(max_norm);
+    carrying.set_max_norm(max_norm);
+    carrying.set_error_components(4);
+    const A4 y0 = Arenstorf::y0();
+    A8 z0{};
+    for (int i = 0; i < 4; ++i) z0[i] = y0[i], z0[4 + i] = 1.0;
+    alone.initialize(y0, 0.0, 1e-3);
+    carrying.initialize(z0, 0.0, 1e-3);
+    Arenstorf sys;
+    ArenstorfCarrying sys8;
+    while (alone.current_time() < Arenstorf::period) {
+      alone.do_step(std::ref(sys));
+      carrying.do_step(std::ref(sys8));
+      ASSERT_EQ(alone.current_time(), carrying.current_time());
+      for (int i = 0; i < 4; ++i) ASSERT_EQ(alone.current_state()[i], carrying.current_state()[i]);
+      A4 a;
+      A8 c;
+      const double t = 0.3 * alone.previous_time() + 0.7 * alone.current_time();
+      alone.calc_state(t, a);
+      carrying.calc_state(t, c, 4);  // the leading components only
+      for (int i = 0; i < 4; ++i) ASSERT_EQ(a[i], c[i]);
+    }
+    EXPECT_EQ(alone.rejected_steps(), carrying.rejected_steps());
+  }
+}
+
+TEST(Dop853, MaxNormIsStricterThanTheRootMeanSquare) {
+  // max_i |e_i| >= the RMS: more steps at the same tolerance, a smaller error after a period.
+  OrbitRun rms, max;
+  for (OrbitRun* run : {&rms, &max}) {
+    Dop853DenseOutput<A4> dense(1e-9, 1e-9);
+    dense.set_max_norm(run == &max);
+    dense.initialize(Arenstorf::y0(), 0.0, 1e-3);
+    Arenstorf sys;
+    while (dense.current_time() < Arenstorf::period) {
+      dense.do_step(std::ref(sys));
+      ++run->steps;
+    }
+    dense.calc_state(Arenstorf::period, run->end);
+  }
+  EXPECT_GT(max.steps, rms.steps);
+  EXPECT_LT(max_abs_diff4(max.end, Arenstorf::y0()), max_abs_diff4(rms.end, Arenstorf::y0()));
+  RecordProperty("steps_rms", static_cast<int>(rms.steps));
+  RecordProperty("steps_max", static_cast<int>(max.steps));
+}
+
+TEST(Dop853, EndTimeIsLandedOnExactly) {
+  // set_end_time: the step that would pass it ends on it, bit for bit, and matches the
+  // dense output of a run without an end there (to the tolerance).
+  Dop853DenseOutput<A4> ended(1e-10, 1e-10), free_run(1e-10, 1e-10);
+  const double t_end = 0.37 * Arenstorf::period;
+  ended.set_end_time(t_end);
+  ended.initialize(Arenstorf::y0(), 0.0, 1e-3);
+  free_run.initialize(Arenstorf::y0(), 0.0, 1e-3);
+  Arenstorf sys;
+  while (ended.current_time() < t_end) ended.do_step(std::ref(sys));
+  EXPECT_EQ(ended.current_time(), t_end);
+  while (free_run.current_time() < t_end) free_run.do_step(std::ref(sys));
+  A4 interpolated;
+  free_run.calc_state(t_end, interpolated);
+  EXPECT_LT(max_abs_diff4(ended.current_state(), interpolated), 1e-7);
+}
+
+TEST(Dop853, DerivativesAtTheStepEndsAreTheSystemsThere) {
+  // current_derivative / previous_derivative: f at the step's ends (FSAL), bit for bit.
+  Dop853DenseOutput<A4> dense(1e-10, 1e-10);
+  Arenstorf sys;
+  dense.initialize(Arenstorf::y0(), 0.0, 1e-3);
+  EXPECT_THROW(dense.current_derivative(), std::logic_error);
+  for (int i = 0; i < 20; ++i) {
+    dense.do_step(std::ref(sys));
+    A4 f_new, f_old;
+    sys(dense.current_state(), f_new, dense.current_time());
+    sys(dense.previous_state(), f_old, dense.previous_time());
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_EQ(dense.current_derivative()[j], f_new[j]);
+      ASSERT_EQ(dense.previous_derivative()[j], f_old[j]);
+    }
+  }
+}
+
 // ---- failure -----------------------------------------------------------------------------
 
 TEST(Dop853, FiniteTimeBlowUpThrowsInsteadOfLooping) {
