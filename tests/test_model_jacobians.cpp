@@ -1,6 +1,7 @@
 // Every model's AutoDiff Jacobians (flow, guard, reset; w.r.t. state and parameters)
 // against central differences, at a nominal state and at random states.
 
+#include <limits>
 #include <random>
 
 #include "test_support.hpp"
@@ -54,6 +55,44 @@ TEST_P(ModelJacobians, FlowMatchesFiniteDifferences) {
       Eigen::MatrixXd A_only(n, n);
       model->flow(phase, x.data(), p.data(), f.data(), A_only.data(), nullptr);
       EXPECT_TRUE(matrices_near(A_only, A, 0.0));
+    }
+  }
+}
+
+TEST_P(ModelJacobians, FlowTangentIsTheVariationalRightHandSide) {
+  // flow_tangent (AutoDiff seeded with the columns of Phi and Phip) against the Jacobians
+  // multiplied out, as HybridModel's default does: the same numbers up to the order of the
+  // sums (a few ulps of the products' size), the flow itself bit for bit.
+  const auto& [label, model, x_nominal, p] = GetParam();
+  const int n = model->info().state_dim(), m = model->info().parameter_count();
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  for (int phase = 0; phase < model->info().phase_count(); ++phase) {
+    for (const Eigen::VectorXd& x : states()) {
+      Eigen::MatrixXd Phi(n, n), Phip(n, m);
+      for (Eigen::Index k = 0; k < Phi.size(); ++k) Phi.data()[k] = d(rng);
+      for (Eigen::Index k = 0; k < Phip.size(); ++k) Phip.data()[k] = d(rng);
+      Eigen::VectorXd f(n), f_tangent(n), f_default(n), f_x_only(n);
+      Eigen::MatrixXd A(n, n), B(n, m);
+      model->flow(phase, x.data(), p.data(), f.data(), A.data(), B.data());
+      Eigen::MatrixXd dPhi(n, n), dPhip(n, m), dPhi_default(n, n), dPhip_default(n, m),
+          dPhi_x_only(n, n);
+      model->flow_tangent(phase, x.data(), p.data(), Phi.data(), Phip.data(), f_tangent.data(),
+                          dPhi.data(), dPhip.data());
+      model->HybridModel::flow_tangent(phase, x.data(), p.data(), Phi.data(), Phip.data(),
+                                       f_default.data(), dPhi_default.data(), dPhip_default.data());
+      model->flow_tangent(phase, x.data(), p.data(), Phi.data(), nullptr, f_x_only.data(),
+                          dPhi_x_only.data(), nullptr);
+      EXPECT_TRUE(matrices_near(f_tangent, f, 0.0)) << label;
+      EXPECT_TRUE(matrices_near(f_default, f, 0.0)) << label;
+      EXPECT_TRUE(matrices_near(f_x_only, f, 0.0)) << label;
+      const double scale = 1.0 + A.cwiseAbs().maxCoeff() * 2.0 * n + B.cwiseAbs().maxCoeff();
+      const double tol = 16 * std::numeric_limits<double>::epsilon() * scale;
+      EXPECT_TRUE(matrices_near(dPhi, A * Phi, tol)) << label;
+      EXPECT_TRUE(matrices_near(dPhip, A * Phip + B, tol)) << label;
+      EXPECT_TRUE(matrices_near(dPhi_default, A * Phi, tol)) << label;
+      EXPECT_TRUE(matrices_near(dPhip_default, A * Phip + B, tol)) << label;
+      EXPECT_TRUE(matrices_near(dPhi_x_only, dPhi, tol)) << label;
     }
   }
 }

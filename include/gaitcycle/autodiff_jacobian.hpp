@@ -63,20 +63,72 @@ void vector_jacobian(const double* x, const double* p, double* value, double* dx
   }
 }
 
-/// Returns fn(x, p) (a scalar); dx[Nin], dp[M] optional.
+/// Returns fn(x, p) (a scalar); dx[Nin], dp[M] optional (the parameter directions are
+/// seeded only when dp is asked for).
 template <int Nin, int M, class F>
 double scalar_jacobian(const double* x, const double* p, double* dx, double* dp, const F& fn) {
   if (!dx && !dp)
     return fn(Eigen::Map<const Vector<double, Nin>>(x).eval(),
               Eigen::Map<const Vector<double, M>>(p).eval());
-  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, Nin + M, 1>>;
-  Vector<AD, Nin> xs;
-  Vector<AD, M> ps;
-  seed<Nin, M>(x, p, xs, ps);
-  const AD g = fn(xs, ps);
-  for (int i = 0; i < Nin && dx; ++i) dx[i] = g.derivatives()[i];
-  for (int j = 0; j < M && dp; ++j) dp[j] = g.derivatives()[Nin + j];
-  return g.value();
+  const auto evaluate = [&](auto directions) {
+    constexpr int D = decltype(directions)::value;
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>;
+    Vector<AD, Nin> xs;
+    Vector<AD, M> ps;
+    seed<Nin, M>(x, p, xs, ps);
+    const AD g = fn(xs, ps);
+    for (int i = 0; i < Nin && dx; ++i) dx[i] = g.derivatives()[i];
+    if constexpr (D == Nin + M)
+      for (int j = 0; j < M && dp; ++j) dp[j] = g.derivatives()[Nin + j];
+    return g.value();
+  };
+  return dp ? evaluate(std::integral_constant<int, Nin + M>{})
+            : evaluate(std::integral_constant<int, Nin>{});
+}
+
+/// Tangent-linear (forward) mode along given directions, the right-hand side of the
+/// variational equations without forming the Jacobians: value[Nout] = fn(x, p) and
+/// @verbatim
+///   dV[Nout * C] = (d fn / d x) V                  for V[Nin * C],
+///   dW[Nout * M] = (d fn / d x) W + d fn / d p     for W[Nin * M] (optional: W and dW
+///                                                  both given or both null),
+/// @endverbatim
+/// all column-major. x is seeded with the rows of [V | W] and p with the unit directions
+/// after V's C (when W is given), so one evaluation on C (+ M) directions gives every
+/// column: the same AutoDiff work as the Jacobians themselves, and no matrix product.
+/// C defaults to Nin (V square, as a phase's Phi).
+template <int Nin, int M, int C = Nin, class F>
+void tangent_linear(const double* x, const double* p, const double* V, const double* W,
+                    double* value, double* dV, double* dW, const F& fn) {
+  const auto evaluate = [&](auto directions) {
+    constexpr int D = decltype(directions)::value;
+    constexpr bool with_w = D == C + M;
+    using Der = Eigen::Matrix<double, D, 1>;
+    using AD = Eigen::AutoDiffScalar<Der>;
+    Vector<AD, Nin> xs;
+    Vector<AD, M> ps;
+    for (int i = 0; i < Nin; ++i) {
+      Der d;
+      for (int l = 0; l < C; ++l) d[l] = V[i + Nin * l];
+      if constexpr (with_w)
+        for (int j = 0; j < M; ++j) d[C + j] = W[i + Nin * j];
+      xs[i] = AD(x[i], d);
+    }
+    for (int j = 0; j < M; ++j)
+      ps[j] = with_w ? AD(p[j], D, C + j) : AD(p[j], Der::Zero());
+    const auto out = fn(xs, ps);
+    constexpr int Nout = decltype(out)::RowsAtCompileTime;
+    for (int i = 0; i < Nout; ++i) {
+      value[i] = out[i].value();
+      for (int l = 0; l < C; ++l) dV[i + Nout * l] = out[i].derivatives()[l];
+      if constexpr (with_w)
+        for (int j = 0; j < M; ++j) dW[i + Nout * j] = out[i].derivatives()[C + j];
+    }
+  };
+  if (W)
+    evaluate(std::integral_constant<int, C + M>{});
+  else
+    evaluate(std::integral_constant<int, C>{});
 }
 
 /// x and p as AutoDiff variables with one derivative direction: x along `direction`, p

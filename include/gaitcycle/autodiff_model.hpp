@@ -156,6 +156,16 @@ class AutoDiffModel final : public HybridModel {
     });
   }
 
+  /// The variational right-hand side in AutoDiff's tangent-linear mode, seeded with the
+  /// columns of Phi (and Phip): see HybridModel::flow_tangent.
+  void flow_tangent(int phase, const double* x, const double* p, const double* Phi,
+                    const double* Phip, double* dx, double* dPhi, double* dPhip) const override {
+    autodiff::tangent_linear<N, M>(x, p, Phi, Phip, dx, dPhi, dPhip,
+                                   [phase](const auto& xs, const auto& ps) {
+                                     return Walker::flow(phase, xs, ps);
+                                   });
+  }
+
   double guard(int phase, const double* x, const double* p, double* dgdx,
                double* dgdp) const override {
     return autodiff::scalar_jacobian<N, M>(x, p, dgdx, dgdp, [phase](const auto& xs, const auto& ps) {

@@ -117,6 +117,34 @@ class HybridModel {
   virtual void flow(int phase, const double* x, const double* p, double* dx, double* dfdx,
                     double* dfdp) const = 0;
 
+  /// Optional: the right-hand side of the variational equations, without forming the
+  /// Jacobians: dx[n_k] = f_phase(x, p) for x[n_k] and
+  /// @verbatim
+  ///   dPhi[n_k*n_k]  = df/dx Phi            for Phi[n_k*n_k],
+  ///   dPhip[n_k*m]   = df/dx Phip + df/dp   for Phip[n_k*m] (optional: Phip and dPhip
+  ///                                         both given or both null),
+  /// @endverbatim
+  /// column-major, the outputs not overlapping the inputs. simulate_step calls it at every
+  /// stage of an integration with sensitivities. The default forms df/dx and df/dp with
+  /// flow() and multiplies; AutoDiffModel seeds its AutoDiff with the columns of Phi and
+  /// Phip instead (autodiff::tangent_linear: one evaluation, no product).
+  virtual void flow_tangent(int phase, const double* x, const double* p, const double* Phi,
+                            const double* Phip, double* dx, double* dPhi, double* dPhip) const {
+    const int n = info().phase_dim(phase), m = info().parameter_count();
+    std::vector<double> A(static_cast<std::size_t>(n) * n),
+        B(Phip ? static_cast<std::size_t>(n) * m : 0);
+    flow(phase, x, p, dx, A.data(), Phip ? B.data() : nullptr);
+    using Map = Eigen::Map<Eigen::MatrixXd>;
+    using ConstMap = Eigen::Map<const Eigen::MatrixXd>;
+    const ConstMap a(A.data(), n, n);
+    Map(dPhi, n, n).noalias() = a * ConstMap(Phi, n, n);
+    if (Phip) {
+      Map out(dPhip, n, m);
+      out.noalias() = a * ConstMap(Phip, n, m);
+      out += ConstMap(B.data(), n, m);
+    }
+  }
+
   /// Returns g_phase(x, p) for x[n_k]; dgdx[n_k], dgdp[m] optional.
   virtual double guard(int phase, const double* x, const double* p, double* dgdx,
                        double* dgdp) const = 0;

@@ -32,6 +32,11 @@ class RepeatedStepModel final : public HybridModel {
   void flow(int k, const double* x, const double* p, double* dx, double* A, double* B) const override {
     base_->flow(base_phase(k), x, p, dx, A, B);
   }
+  /// The base model's flow_tangent for the phase.
+  void flow_tangent(int k, const double* x, const double* p, const double* Phi,
+                    const double* Phip, double* dx, double* dPhi, double* dPhip) const override {
+    base_->flow_tangent(base_phase(k), x, p, Phi, Phip, dx, dPhi, dPhip);
+  }
   double guard(int k, const double* x, const double* p, double* gx, double* gp) const override {
     return base_->guard(base_phase(k), x, p, gx, gp);
   }
