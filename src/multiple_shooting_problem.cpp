@@ -31,8 +31,7 @@ bool integrate_segment(const HybridModel& model, int phase, const Eigen::VectorX
   }
   out.x = std::move(run.x);
   out.Phi = std::move(run.Phi);
-  out.f.resize(out.x.size());
-  model.flow(phase, out.x.data(), p.data(), out.f.data(), nullptr, nullptr);
+  out.f = std::move(run.f);  // the stepper's f at the end, bit for bit model.flow's there
   return true;
 }
 

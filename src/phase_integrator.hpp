@@ -1,7 +1,7 @@
 #pragma once
-// Internal: integrates one phase of a hybrid model with odeint's dense-output
-// Dormand-Prince stepper, optionally with the variational equations, either until the
-// phase's guard event or for a fixed duration.
+// Internal: integrates one phase of a hybrid model with the dense-output DOP853 stepper
+// (dop853_stepper.hpp), optionally with the variational equations, either until the
+// phase's guard event (located on the 7th-order dense output) or for a fixed duration.
 
 #include <Eigen/Core>
 
@@ -26,6 +26,7 @@ struct PhaseRun {
   Eigen::VectorXd x;      ///< state there
   Eigen::MatrixXd Phi;    ///< n x n, d x / d x0 along the flow (no event correction)
   Eigen::MatrixXd Phip;   ///< n x m, d x / d p along the flow
+  Eigen::VectorXd f;      ///< fixed durations: f(x, p) at the end (the stepper's FSAL stage)
 };
 
 PhaseRun integrate_phase(const HybridModel& model, const Eigen::VectorXd& x0,

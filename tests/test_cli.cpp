@@ -1,11 +1,13 @@
 // The gaitcycle executable end to end: results on the shipped problems, and one clear
 // error line with a non-zero exit for every kind of bad input.
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "cli_runner.hpp"
 #include "test_support.hpp"
@@ -170,7 +172,53 @@ TEST(Cli, SimulateWritesCsvAndEvents) {
   EXPECT_EQ(j["events"].size(), 3u);
   const std::string text = slurp(csv);
   EXPECT_EQ(text.rfind("time,step,phase,theta_st,phi,theta_st_dot,phi_dot\n", 0), 0u);
-  EXPECT_GT(lines(text), 100);
+  // Without integrator.output_dt a row per accepted integrator step: how many is the
+  // integrator's business (about 17 a step with DOP853 at 1e-10, 78 with Dormand-Prince 5),
+  // so the rows are checked for what they hold: the start state at time 0, times that
+  // never go back, steps 0..2 in order, and each step ending on its heel strike's state.
+  std::vector<std::vector<double>> rows;
+  {
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::vector<double> row;
+      std::istringstream cells(line);
+      std::string cell;
+      while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+      ASSERT_EQ(row.size(), 7u) << line;
+      rows.push_back(row);
+    }
+  }
+  ASSERT_GE(rows.size(), 2u + 3u);  // the start, and at least a step and an event per step
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(rows.front()[3 + i], j["initial_state"][i].get<double>());
+  EXPECT_EQ(rows.front()[0], 0.0);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    EXPECT_GE(rows[r][0], rows[r - 1][0]) << "row " << r;
+    EXPECT_GE(rows[r][1], rows[r - 1][1]) << "row " << r;
+  }
+  for (int e = 0; e < 3; ++e) {  // the last row of step e is the state just before its event
+    std::size_t last = 0;
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      if (rows[r][1] == e) last = r;
+    EXPECT_DOUBLE_EQ(rows[last][0], j["events"][e]["time"].get<double>());
+    for (int i = 0; i < 4; ++i)
+      EXPECT_EQ(rows[last][3 + i], j["events"][e]["x_minus"][i].get<double>()) << e;
+  }
+  // With integrator.output_dt the rows are that grid of phase time, the phase's start and
+  // its event: ceil(T_s / dt) + 1 per step s, whatever steps the integrator takes.
+  const std::string sampled = temp_path("sampled.json");
+  std::ofstream(sampled) << R"({"model": "simplest", "params": {"gamma": 0.009},
+                              "guess": {"state": [0.2, 0.4, -0.2, -0.015], "period": 3.9},
+                              "integrator": {"output_dt": 0.01}})";
+  const CliRun s = run("simulate " + sampled + " --steps 3 --out " + csv + " --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto walk = nlohmann::json::parse(s.out);
+  int expected = 0;
+  for (const auto& period : walk["step_periods"])
+    expected += static_cast<int>(std::ceil(period.get<double>() / 0.01)) + 1;
+  EXPECT_EQ(lines(slurp(csv)), 1 + expected);
 }
 
 TEST(Cli, SimulatedFallIsAResultNotAnError) {

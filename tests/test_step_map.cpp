@@ -62,6 +62,13 @@ TEST_P(StepMapJacobian, MatchesFiniteDifferences) {
   // State-only sensitivities give the same dP/dx.
   const StepResult state_only = simulate_step(model, x0, c.p, tight(), Sensitivity::kState);
   EXPECT_TRUE(matrices_near(state_only.dP_dx, step.dP_dx, 1e-12));
+  // The integrator's error is controlled on the state alone: its steps, the event and so
+  // the step itself are the same bit for bit whatever sensitivities ride along.
+  const StepResult plain = simulate_step(model, x0, c.p, tight());
+  for (const StepResult* s : {&state_only, &step}) {
+    EXPECT_TRUE(matrices_near(s->x_end, plain.x_end, 0.0)) << c.label;
+    EXPECT_EQ(s->period, plain.period) << c.label;
+  }
   // No hidden state: the same call twice gives bit-identical results.
   const StepResult again = simulate_step(model, x0, c.p, tight(), Sensitivity::kStateAndParameters);
   EXPECT_TRUE(matrices_near(again.dP_dx, step.dP_dx, 0.0));

@@ -3,13 +3,18 @@
 /// Event-accurate simulation of a hybrid walker, optionally carrying the variational
 /// equations so that the step map P and its exact Jacobians come out of one integration.
 ///
-/// Integration: Boost.Odeint Dormand-Prince 5(4) with error control and dense output.
+/// Integration: Dormand and Prince's 8(5,3) pair with its 7th-order dense output (DOP853,
+/// Hairer, Norsett and Wanner, as their dop853.f), written as an odeint-style stepper. The
+/// error is controlled on the state: the variational equations ride along on the same
+/// steps, so a step's states and event times are the same whether or not sensitivities
+/// are asked for, and the sensitivities are the exact derivatives of that discrete flow.
 /// Events: after every accepted step the guard is checked for a sign change in the phase's
 /// direction, and for a dip through zero and back inside the step (a minimum of the guard,
-/// found with Brent's method on the dense output, when the guard's time derivative changes
-/// sign across the step); the event time is refined with TOMS 748 on the dense output. A
-/// zero at the very start of a phase (each step starts on the heel-strike guard) is the one
-/// being left, not an event; zeros the model does not admit (mid-stance scuff) are skipped.
+/// found with Brent's method on the dense output, when the guard's time derivative, from
+/// the stepper's own f at the step's ends, changes sign across the step); the event time
+/// is refined with TOMS 748 on the dense output. A zero at the very start of a phase (each
+/// step starts on the heel-strike guard) is the one being left, not an event; zeros the
+/// model does not admit (mid-stance scuff) are skipped.
 ///
 /// Sensitivities: at an event at time tau with pre-event state x-,
 /// @verbatim
@@ -29,12 +34,22 @@ namespace gaitcycle {
 
 /// Integrator settings. Defaults are the documented tolerances of the project.
 struct IntegratorOptions {
-  double abs_tol = 1e-10;        ///< odeint absolute error tolerance
-  double rel_tol = 1e-10;        ///< odeint relative error tolerance
+  /// The tolerances keep the meaning they had with Boost.Odeint's Dormand-Prince 5(4)
+  /// (the project's first integrator, against which every accuracy in the tests and the
+  /// README was set): DOP853 runs at kToleranceScale times them, with the max norm over the
+  /// state, which makes the step map's fixed point at least as accurate as Dormand-Prince
+  /// 5's at the nominal tolerance (README, "Integration"); DOP853 at the nominal values
+  /// alone was up to 10x less accurate at 1e-8 to 1e-11, erratically.
+  static constexpr double kToleranceScale = 0.25;
+  double abs_tol = 1e-10;        ///< absolute error tolerance (per step, on the state)
+  double rel_tol = 1e-10;        ///< relative error tolerance (per step, on the state)
   double max_phase_time = 30.0;  ///< a phase longer than this without an event is a fall
   double initial_dt = 1e-3;      ///< first trial step of each phase
   double max_dt = 0.0;           ///< upper bound on the step (0: none)
-  double output_dt = 0.0;        ///< recorder sampling on the dense output (0: accepted steps)
+  /// Recorder sampling: every output_dt of phase time on the dense output, with each
+  /// phase's start and end (the samples do not depend on the integrator's steps); 0: the
+  /// end of every accepted integrator step.
+  double output_dt = 0.0;
   /// Throws InvalidInput naming the offending field.
   void validate() const;
 };
