@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_step bench_step.cpp)
-target_link_libraries(bench_step PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
+target_link_libraries(bench_step PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark Boost::boost)
 
 add_executable(bench_fixed_point bench_fixed_point.cpp)
 target_link_libraries(bench_fixed_point PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)

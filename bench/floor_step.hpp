@@ -1,3 +1,4 @@
+#pragma once
 // The floor under bench_step's simplest-walker cases: one step of Garcia's simplest walker
 // at its long gait (slope 0.009, tolerances 1e-10), hand-written, with a fixed-size
 // std::array state and no model interface, no AutoDiff, no heap: odeint's dense-output
@@ -10,6 +11,9 @@
 // timed loop, that the step ends at T = 3.8824637525 and returns to the fixed point
 // (within 1e-8), and counts right-hand-side evaluations (counters: evals, steps; T_err and
 // x_err are the event time's and pre-impact state's distance from a DOP853 run at 1e-13).
+//
+// Included by bench_floor.cpp (the floor alone) and by bench_step.cpp, so that the library's
+// step is measured against the floor in the same run. Registers its four benchmarks.
 
 #include <benchmark/benchmark.h>
 
@@ -25,6 +29,7 @@
 
 #include "../src/dop853_stepper.hpp"
 
+namespace floor_step {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
@@ -284,5 +289,4 @@ BENCHMARK_TEMPLATE(BM_FloorStep, S20, SimplestPhi, 1)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
-BENCHMARK_MAIN();
+}  // namespace floor_step
