@@ -17,6 +17,8 @@ option(GAITCYCLE_BUILD_TESTS "Build the GoogleTest suite (needs GTest and the CL
 option(GAITCYCLE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_BUILD_EXAMPLES "Build the examples in-tree" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_INSTALL "Generate gaitcycle's install rules" ${GAITCYCLE_IS_TOP_LEVEL})
+# Ipopt 3.11 makes two getrusage system calls for every timed task (src/ipopt_clock.cpp).
+option(GAITCYCLE_IPOPT_WALL_CLOCK "Replace Ipopt's getrusage clocks by the steady clock" ON)
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -72,6 +74,7 @@ add_library(gaitcycle
   src/feasibility.cpp
   src/work_pool.cpp
   src/basin.cpp
+  src/ipopt_clock.cpp
 )
 add_library(gaitcycle::gaitcycle ALIAS gaitcycle)
 target_compile_features(gaitcycle PUBLIC cxx_std_17)
@@ -86,6 +89,10 @@ target_link_libraries(gaitcycle
   PRIVATE $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           PkgConfig::IPOPT NLopt::nlopt Threads::Threads)
 gaitcycle_set_warnings(gaitcycle)
+if(GAITCYCLE_IPOPT_WALL_CLOCK)
+  set_source_files_properties(src/ipopt_clock.cpp PROPERTIES
+    COMPILE_DEFINITIONS GAITCYCLE_IPOPT_WALL_CLOCK)
+endif()
 
 # The walkers that ship with gaitcycle, built on the public interface only. Their registry
 # header is public (include/gaitcycle/walkers/); the models themselves stay private.

@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
+#include "ipopt_clock.hpp"
 #include "option_checks.hpp"
 
 namespace gaitcycle {
@@ -26,25 +28,36 @@ constexpr double kIpoptInfinity = 1e19;
 class ShootingTnlp : public Ipopt::TNLP {
  public:
   ShootingTnlp(const MultipleShootingProblem& problem, Eigen::VectorXd start)
-      : problem_(problem), start_(std::move(start)), z_(start_) {}
+      : problem_(&problem), start_(std::move(start)), z_(start_) {}
+
+  /// The next solve's problem (of the same structure: see IpoptCache) and start point;
+  /// the buffers of the last one are kept.
+  void reset(const MultipleShootingProblem& problem, const Eigen::VectorXd& start) {
+    problem_ = &problem;
+    start_ = start;
+    z_ = start_;
+    valid_ = false;
+    error_.clear();
+    violation_ = 0.0;
+    iterations_ = 0;
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = problem_.variable_count();
-    m = problem_.constraint_count();
-    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size());
-    nnz_h_lag = problem_.has_objective() ? hessian_count() : 0;
+    n = problem().variable_count();
+    m = problem().constraint_count();
+    nnz_jac_g = static_cast<Index>(problem().jacobian_rows().size());
+    nnz_h_lag = problem().has_objective() ? hessian_count() : 0;
     index_style = C_STYLE;
     return true;
   }
 
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
                        Number* g_u) override {
-    Eigen::VectorXd lower, upper;
-    problem_.bounds(lower, upper);
+    problem().bounds(lower_, upper_);
     for (Index i = 0; i < n; ++i) {
-      x_l[i] = std::isfinite(lower[i]) ? lower[i] : -kIpoptInfinity;
-      x_u[i] = std::isfinite(upper[i]) ? upper[i] : kIpoptInfinity;
+      x_l[i] = std::isfinite(lower_[i]) ? lower_[i] : -kIpoptInfinity;
+      x_u[i] = std::isfinite(upper_[i]) ? upper_[i] : kIpoptInfinity;
     }
     std::fill(g_l, g_l + m, 0.0);
     std::fill(g_u, g_u + m, 0.0);
@@ -58,14 +71,13 @@ class ShootingTnlp : public Ipopt::TNLP {
   }
 
   bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
-    obj_value = problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+    obj_value = problem().objective(point(n, x));
     return true;
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
-    Eigen::VectorXd g;
-    problem_.objective_gradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
-    std::copy(g.data(), g.data() + n, grad_f);
+    problem().objective_gradient(point(n, x), gradient_);
+    std::copy(gradient_.data(), gradient_.data() + n, grad_f);
     return true;
   }
 
@@ -79,8 +91,8 @@ class ShootingTnlp : public Ipopt::TNLP {
                   Index* jCol, Number* values) override {
     if (!values) {
       for (Index k = 0; k < nele_jac; ++k) {
-        iRow[k] = problem_.jacobian_rows()[k];
-        jCol[k] = problem_.jacobian_cols()[k];
+        iRow[k] = problem().jacobian_rows()[k];
+        jCol[k] = problem().jacobian_cols()[k];
       }
       return true;
     }
@@ -93,8 +105,8 @@ class ShootingTnlp : public Ipopt::TNLP {
   // out (it vanishes at a feasible point of the square problem without objective).
   bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
               Index* iRow, Index* jCol, Number* values) override {
-    const int n = problem_.state_dim(), K = problem_.phases();
-    const auto& ref = problem_.reference();
+    const int n = problem().state_dim(), K = problem().phases();
+    const auto& ref = problem().reference();
     Index k = 0;
     auto entry = [&](int r, int c, double v) {
       if (values)
@@ -108,7 +120,7 @@ class ShootingTnlp : public Ipopt::TNLP {
     if (ref.period)
       for (int a = 0; a < K; ++a)
         for (int b = 0; b <= a; ++b)
-          entry(problem_.duration_index(a), problem_.duration_index(b), ref.weight);
+          entry(problem().duration_index(a), problem().duration_index(b), ref.weight);
     return true;
   }
 
@@ -127,23 +139,30 @@ class ShootingTnlp : public Ipopt::TNLP {
   const std::string& last_error() const { return error_; }
 
  private:
+  const MultipleShootingProblem& problem() const { return *problem_; }
+
   Index hessian_count() const {
-    const auto& ref = problem_.reference();
-    const int K = problem_.phases();
-    return (ref.state ? problem_.state_dim() : 0) + (ref.period ? K * (K + 1) / 2 : 0);
+    const auto& ref = problem().reference();
+    const int K = problem().phases();
+    return (ref.state ? problem().state_dim() : 0) + (ref.period ? K * (K + 1) / 2 : 0);
+  }
+
+  // x as the problem's z, in a buffer kept across calls.
+  const Eigen::VectorXd& point(Index n, const Number* x) {
+    point_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    return point_;
   }
 
   // One integration with sensitivities per new point serves both g and its Jacobian.
   bool update(Index n, const Number* x, bool new_x) {
     if (!new_x && valid_) return true;
-    const Eigen::Map<const Eigen::VectorXd> z(x, n);
-    jac_.resize(problem_.jacobian_rows().size());
-    valid_ = problem_.evaluate(z, c_, jac_.data(), &error_);
+    jac_.resize(problem().jacobian_rows().size());
+    valid_ = problem().evaluate(point(n, x), c_, jac_.data(), &error_);
     return valid_;
   }
 
-  const MultipleShootingProblem& problem_;
-  Eigen::VectorXd start_, z_, c_;
+  const MultipleShootingProblem* problem_;
+  Eigen::VectorXd start_, z_, c_, point_, gradient_, lower_, upper_;
   std::vector<double> jac_;
   bool valid_ = false;
   std::string error_;
@@ -210,22 +229,100 @@ struct IpoptRun {
 // Debian's Ipopt solves with the sequential MUMPS (libdmumps_seq), which is not reentrant:
 // its Fortran modules keep global state (two concurrent solves crash: segfaults in MUMPS,
 // "double free", "Fortran runtime error ... load_flops"). One process-wide lock is held
-// from the application's creation to its destruction, so concurrent Ipopt solves run one
-// at a time (the callbacks' integrations included); Newton and the rest take no lock.
+// across every use of an application (the kept ones, ipopt_cache, included), so
+// concurrent Ipopt solves run one at a time (the callbacks' integrations included);
+// Newton and the rest take no lock.
 std::mutex& ipopt_mutex() {
   static std::mutex mutex;
   return mutex;
 }
 
+// What Ipopt builds its objects for: the NLP's structure (sizes, Jacobian and Hessian
+// patterns, which bounds are finite) and every option (options choose the algorithm's
+// parts). Two solves with the same key can share one application: ReOptimizeTNLP keeps
+// the algorithm, its linear solver's MUMPS instance and the registered options, and
+// rebuilds only the NLP's spaces.
+std::string ipopt_key(const MultipleShootingProblem& problem, const Eigen::VectorXd& lower,
+                      const Eigen::VectorXd& upper,
+                      const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  std::string key;
+  auto put = [&key](long v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(problem.variable_count());
+  put(problem.constraint_count());
+  put(static_cast<long>(problem.jacobian_rows().size()));
+  for (int r : problem.jacobian_rows()) put(r);
+  for (int c : problem.jacobian_cols()) put(c);
+  put(problem.phases());
+  put(problem.reference().state.has_value());
+  put(problem.reference().period.has_value());
+  for (Eigen::Index i = 0; i < lower.size(); ++i)
+    put(std::isfinite(lower[i]) + 2 * std::isfinite(upper[i]));
+  for (const auto& [name, value] : overrides) {
+    key += '\0' + name + '=';
+    if (const int* i = std::get_if<int>(&value))
+      key += "i" + std::to_string(*i);
+    else if (const double* d = std::get_if<double>(&value))
+      key += "d" + format_number(*d);
+    else
+      key += "s" + std::get<std::string>(value);
+  }
+  return key;
+}
+
+// Ipopt applications kept for reuse, guarded by ipopt_mutex(). Making one registers and
+// documents every Ipopt option and builds the algorithm with a new MUMPS instance: most of
+// a small solve's time before they were kept. Never destroyed (a deliberate leak of a few
+// applications): their MUMPS instances would otherwise be finalised during static
+// destruction, in no defined order with the Fortran runtime's own.
+struct CachedIpopt {
+  std::string key;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<ShootingTnlp> tnlp;
+  bool solved = false;          // OptimizeTNLP has run: ReOptimizeTNLP from now on
+  unsigned long last_use = 0;
+};
+constexpr std::size_t kCachedIpoptApplications = 8;  // e.g. both stages of several N, K
+std::vector<CachedIpopt>& ipopt_cache() {
+  static auto* cache = new std::vector<CachedIpopt>();
+  return *cache;
+}
+
 IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
                    const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
-  const std::lock_guard<std::mutex> lock(ipopt_mutex());  // before `app`: released after it
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());  // the cache's applications too
+  (void)detail::ipopt_clock_replaced();  // keeps ipopt_clock.cpp's clocks in a static link
   int print_level = 0;
   for (const auto& [name, value] : overrides)
     if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
-      new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
-  Ipopt::OptionsList& list = *app->Options();
+  Eigen::VectorXd lower, upper;
+  problem.bounds(lower, upper);
+  const std::string key = ipopt_key(problem, lower, upper, overrides);
+  static unsigned long uses = 0;
+  std::vector<CachedIpopt>& cache = ipopt_cache();
+  auto entry = std::find_if(cache.begin(), cache.end(),
+                            [&](const CachedIpopt& c) { return c.key == key; });
+  if (entry == cache.end()) {
+    if (cache.size() >= kCachedIpoptApplications)
+      cache.erase(std::min_element(cache.begin(), cache.end(), [](const auto& a, const auto& b) {
+        return a.last_use < b.last_use;
+      }));
+    // A clone of one application made once (per console setting) shares its registered
+    // options and journalist: registering Ipopt's options is the costly part of making one.
+    static auto* prototypes = new Ipopt::SmartPtr<Ipopt::IpoptApplication>[2];
+    Ipopt::SmartPtr<Ipopt::IpoptApplication>& prototype = prototypes[print_level > 0];
+    if (Ipopt::IsNull(prototype))
+      prototype = new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
+    CachedIpopt made;
+    made.key = key;
+    made.app = prototype->clone();
+    made.tnlp = new ShootingTnlp(problem, z0);
+    cache.push_back(std::move(made));
+    entry = cache.end() - 1;
+  }
+  entry->last_use = ++uses;
+  Ipopt::IpoptApplication& app = *entry->app;
+  Ipopt::OptionsList& list = *app.Options();
+  list.clear();  // the same options, set afresh for every solve
   // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
   // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
   // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
@@ -241,19 +338,28 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   set_option(list, "hessian_approximation", std::string("exact"));
   for (const auto& [name, value] : overrides) set_option(list, name, value);
   IpoptRun run;
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  if (app.Initialize() != Ipopt::Solve_Succeeded) {
     run.status = "Initialization_Failed";
     run.z = z0;
+    cache.erase(entry);
     return run;
   }
-  Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  ShootingTnlp& tnlp = *entry->tnlp;
+  tnlp.reset(problem, z0);
+  const Ipopt::ApplicationReturnStatus status =
+      entry->solved ? app.ReOptimizeTNLP(entry->tnlp) : app.OptimizeTNLP(entry->tnlp);
+  entry->solved = true;
   run.status = ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  run.z = tnlp->solution();
-  run.violation = tnlp->violation();
-  run.iterations = tnlp->iterations();
-  run.error = tnlp->last_error();
+  run.z = tnlp.solution();
+  run.violation = tnlp.violation();
+  run.iterations = tnlp.iterations();
+  run.error = tnlp.last_error();
+  // After Ipopt's own failures its objects are not trusted again.
+  if (status == Ipopt::Internal_Error || status == Ipopt::Unrecoverable_Exception ||
+      status == Ipopt::NonIpopt_Exception_Thrown || status == Ipopt::Insufficient_Memory ||
+      status == Ipopt::Invalid_Option)
+    cache.erase(entry);
   return run;
 }
 

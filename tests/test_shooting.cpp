@@ -119,6 +119,31 @@ TEST(Shooting, SegmentCountDoesNotChangeTheGait) {
   }
 }
 
+TEST(Shooting, KeptIpoptApplicationsGiveTheSameAnswers) {
+  // Ipopt's applications are kept between solves of the same structure and options
+  // (ReOptimizeTNLP): solves in between of other structures (N = 1, 16; the compass) and
+  // other options leave a repeated solve bit for bit what it was.
+  const Eigen::VectorXd p = vec({0.009});
+  const ShootingResult first = solve("simplest", 1.1 * long_gait(), 3.6, p);
+  ASSERT_TRUE(first.converged()) << first.message;
+  solve("simplest", 1.1 * long_gait(), 3.6, p, 1);
+  solve("simplest", vec({0.1949, 0.3898, -0.2049, -0.0152}), 3.2, p, 16);
+  solve("compass", vec({0.25, 0.5, -0.32, -0.2}), 1.2, vec({0.0523598775598299, 0.5, 0.5}));
+  ShootingOptions lbfgs;
+  lbfgs.ipopt.push_back({"hessian_approximation", std::string("limited-memory")});
+  const ShootingResult other = solve_gait_multiple_shooting(*builtin("simplest"), 1.1 * long_gait(),
+                                                            3.6, p, lbfgs, IntegratorOptions{});
+  ASSERT_TRUE(other.converged()) << other.message;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const ShootingResult again = solve("simplest", 1.1 * long_gait(), 3.6, p);
+    ASSERT_TRUE(again.converged()) << again.message;
+    EXPECT_TRUE(matrices_near(again.x, first.x, 0.0)) << repeat;
+    EXPECT_EQ(again.period, first.period) << repeat;
+    EXPECT_EQ(again.iterations, first.iterations) << repeat;
+    EXPECT_EQ(again.constraint_violation, first.constraint_violation) << repeat;
+  }
+}
+
 TEST(Shooting, ShortGaitFromAGuessNearIt) {
   const Eigen::VectorXd p = vec({0.009});
   const auto r = solve("simplest", vec({0.1949, 0.3898, -0.2049, -0.0152}), 3.2, p);
