@@ -1,5 +1,6 @@
 // The global search for every period-one gait of the simplest walker, per algorithm and
-// slope, with the number of gaits found (2 expected at every slope here) as a counter.
+// slope, with the number of gaits found (2 expected at every slope here) as a counter; the
+// multistart on 1 and 2 threads (the starts run on SearchOptions::threads), the others on 1.
 
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@ void BM_FindAllGaits(benchmark::State& state) {
   const Eigen::VectorXd p = Eigen::VectorXd::Constant(1, slopes[state.range(1)]);
   gaitcycle::SearchOptions options;
   options.algorithm = static_cast<gaitcycle::SearchAlgorithm>(state.range(0));
+  options.threads = static_cast<int>(state.range(2));
   double found = 0, evaluations = 0;
   for (auto _ : state) {
     const auto r = gaitcycle::find_all_gaits(*model, p, options, {}, {});
@@ -26,9 +28,11 @@ void BM_FindAllGaits(benchmark::State& state) {
                  std::to_string(slopes[state.range(1)]).substr(0, 5));
 }
 BENCHMARK(BM_FindAllGaits)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})
-    ->ArgNames({"algorithm", "slope"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 2}})
+    ->ArgsProduct({{2, 3}, {0, 1, 2}, {1}})
+    ->ArgNames({"algorithm", "slope", "threads"})
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->Iterations(1);
 
 }  // namespace

@@ -9,11 +9,13 @@
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
+#include <thread>
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/newton.hpp"
 #include "option_checks.hpp"
+#include "work_pool.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -125,6 +127,12 @@ double local_search(nlopt::algorithm algorithm, Defect& defect, const std::vecto
   return value;
 }
 
+// SearchOptions::threads, 0 resolved to the hardware's.
+int search_threads(const SearchOptions& options) {
+  if (options.threads > 0) return options.threads;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 }  // namespace
 
 const char* to_string(SearchAlgorithm algorithm) {
@@ -157,6 +165,7 @@ void SearchOptions::validate(int state_dim) const {
                          format_number(lower[i]) + ", " + format_number(upper[i]) +
                          "]: must be finite with lower < upper");
   require_integer_in(kGroup, "starts", starts, 1, 100000);
+  require_integer_in(kGroup, "threads", threads, 0, 1024);
   require_integer_in(kGroup, "local_evaluations", local_evaluations, 1, 1000000);
   require_integer_in(kGroup, "global_evaluations", global_evaluations, 1, 10000000);
   require_positive(kGroup, "candidate_defect", candidate_defect);
@@ -208,14 +217,23 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
     }
   }
 
-  // Local minima (or, for CRS2, its best point) to polish, with their defects.
-  std::vector<std::pair<double, Eigen::VectorXd>> minima;
+  // Local minima (or, for CRS2, its best point) to polish, with their defects and whether
+  // they lie on the region's boundary (a face of the unit cube the searches run in).
+  struct Candidate {
+    double value;
+    Eigen::VectorXd x;
+    bool on_boundary;
+  };
+  std::vector<Candidate> minima;
+  auto on_boundary = [](const std::vector<double>& u) {
+    return std::any_of(u.begin(), u.end(), [](double c) { return c <= 0.0 || c >= 1.0; });
+  };
   auto keep_if_small = [&](const std::vector<double>& u, double value) {
     const double max_defect = std::sqrt(value);  // >= max |P(x) - x|
     Eigen::VectorXd x;
     if (value < Defect::kFallPenalty && max_defect < options.candidate_defect &&
         space.state(u.data(), x))
-      minima.emplace_back(value, x);
+      minima.push_back({value, x, on_boundary(u)});
   };
 
   const nlopt::algorithm local = options.algorithm == SearchAlgorithm::kMultistartNelderMead
@@ -231,25 +249,53 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       NewtonOptions quick;  // from inside a gait's Newton basin, a few steps converge
       quick.max_iterations = 12;
       quick.max_halvings = 6;
-      for (int s = 0; s < options.starts; ++s) {
-        std::vector<double> u(d);
+      std::vector<std::vector<double>> starts(options.starts, std::vector<double>(d));
+      for (std::vector<double>& u : starts)
         for (int i = 0; i < d; ++i) u[i] = static_cast<double>(sobol()) * scale;
+      // Each start on its own, on the search's threads (the model is shared, everything
+      // else is the start's); the outcomes are merged in start order, so the result is the
+      // same for any thread count.
+      struct StartOutcome {
+        bool newton = false;    // Newton converged from the start itself
+        bool searched = false;  // else a local search ran
+        bool candidate = false;
+        bool on_boundary = false;
+        double value = 0.0;
+        Eigen::VectorXd x;
+        int evaluations = 0, falls = 0;
+      };
+      std::vector<StartOutcome> outcomes(starts.size());
+      detail::run_work_items(options.starts, search_threads(options), nullptr, [&](long s) {
+        StartOutcome& o = outcomes[static_cast<std::size_t>(s)];
+        std::vector<double> u = starts[static_cast<std::size_t>(s)];
         // Newton straight from the start first: unstable gaits have small, steep basins
         // in the defect, which a derivative-free descent misses, but Newton does not.
         Eigen::VectorXd x;
         if (space.state(u.data(), x)) {
           const FixedPointResult fp = find_fixed_point_newton(model, x, p, quick, integrator);
-          result.map_evaluations += fp.iterations + 1;
+          o.evaluations += fp.iterations + 1;
           if (fp.converged()) {
-            minima.emplace_back(0.0, fp.x);
-            ++result.newton_starts;
-            continue;
+            o.newton = o.candidate = true;
+            o.x = fp.x;
+            return;
           }
         }
-        const double value =
-            local_search(local, defect, unit_lower, unit_upper, options.local_evaluations, u);
-        ++result.local_searches;
-        keep_if_small(u, value);
+        Defect start_defect(model, space, p, integrator);
+        o.value = local_search(local, start_defect, unit_lower, unit_upper,
+                               options.local_evaluations, u);
+        o.searched = true;
+        o.evaluations += start_defect.evaluations;
+        o.falls = start_defect.falls;
+        o.candidate = o.value < Defect::kFallPenalty &&
+                      std::sqrt(o.value) < options.candidate_defect && space.state(u.data(), o.x);
+        o.on_boundary = on_boundary(u);
+      });
+      for (StartOutcome& o : outcomes) {
+        result.map_evaluations += o.evaluations;
+        result.falls += o.falls;
+        result.newton_starts += o.newton;
+        result.local_searches += o.searched;
+        if (o.candidate) minima.push_back({o.value, std::move(o.x), o.on_boundary});
       }
       break;
     }
@@ -308,13 +354,13 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
     }
   }
   result.map_evaluations += defect.evaluations;
-  result.falls = defect.falls;
+  result.falls += defect.falls;
 
   // Polish the best candidates first; candidates next to an accepted gait are skipped.
   // Newton on the step map polishes (its steps are the event simulation's, admissibility
   // included); where it fails, multiple shooting from the candidate's own step.
   std::stable_sort(minima.begin(), minima.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+                   [](const Candidate& a, const Candidate& b) { return a.value < b.value; });
   result.candidates = static_cast<int>(minima.size());
   auto known = [&](const Eigen::VectorXd& x, double tolerance) {
     for (const Gait& g : result.gaits)
@@ -337,7 +383,8 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
   if (std::none_of(shooting.ipopt.begin(), shooting.ipopt.end(),
                    [](const auto& o) { return o.first == "max_iter"; }))
     shooting.ipopt.emplace_back("max_iter", kPolishIterations);
-  for (const auto& [value, x0] : minima) {
+  for (const Candidate& candidate : minima) {
+    const Eigen::VectorXd& x0 = candidate.x;
     if (known(x0, 1e-5)) {
       ++result.duplicates;
       continue;
@@ -354,6 +401,15 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       x = fp.x;
       dP_dx = fp.dP_dx;
       basis = fp.section_basis;
+    } else if (candidate.on_boundary) {
+      // A minimum on the region's boundary that Newton does not turn into a gait is the
+      // boundary cutting through a slope of the defect, not a gait inside the region: at
+      // the smallest step angle, the defect of the collapse toward a zero-length step
+      // (which attracts local searches there, and on which multiple shooting spends its
+      // whole iteration budget and fails).
+      ++result.polish_failures;
+      failed.push_back(x0);
+      continue;
     } else {
       const ShootingResult r = solve_gait_multiple_shooting(model, x0, p, shooting, integrator);
       if (!r.converged()) {

@@ -131,12 +131,40 @@ TEST(GaitSearch, SeedMakesItReproducible) {
   EXPECT_TRUE(matrices_near(other.gaits[1].x, first.gaits[1].x, kSameGait));
 }
 
+TEST(GaitSearch, ThreadCountDoesNotChangeTheResult) {
+  // The starts run on the search's threads and are merged in start order: one thread and
+  // three (more than this machine's cores, so that starts finish out of order) give the
+  // same gaits bit for bit and the same statistics.
+  SearchOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  for (const char* model : {"simplest", "flat"}) {
+    const Eigen::VectorXd p = std::string(model) == "flat" ? vec({0.001, 0.0, 0.0, 1e-4, 1e-4})
+                                                           : vec({0.009});
+    const SearchResult a = search(model, p, one), b = search(model, p, three);
+    EXPECT_EQ(a.map_evaluations, b.map_evaluations) << model;
+    EXPECT_EQ(a.falls, b.falls) << model;
+    EXPECT_EQ(a.newton_starts, b.newton_starts) << model;
+    EXPECT_EQ(a.local_searches, b.local_searches) << model;
+    EXPECT_EQ(a.candidates, b.candidates) << model;
+    EXPECT_EQ(a.polished, b.polished) << model;
+    ASSERT_EQ(a.gaits.size(), b.gaits.size()) << model;
+    for (std::size_t i = 0; i < a.gaits.size(); ++i) {
+      EXPECT_TRUE(matrices_near(a.gaits[i].x, b.gaits[i].x, 0.0)) << model << " gait " << i;
+      EXPECT_EQ(a.gaits[i].period, b.gaits[i].period) << model << " gait " << i;
+    }
+  }
+}
+
 TEST(GaitSearch, OptionsAreChecked) {
   SearchOptions bad;
   bad.lower = {0.0, 0.0, 0.0};
   bad.upper = {1.0, 1.0, 1.0};
   EXPECT_THROW(search("simplest", vec({0.009}), bad), InvalidInput);
   EXPECT_THROW(parse_search_algorithm("annealing"), InvalidInput);
+  SearchOptions negative_threads;
+  negative_threads.threads = -1;
+  EXPECT_THROW(search("simplest", vec({0.009}), negative_threads), InvalidInput);
   const rimless::RimlessWheelModel wheel;  // no default box
   EXPECT_THROW(find_all_gaits(wheel, vec({0.08, 0.4}), {}, {}, {}), InvalidInput);
 }

@@ -44,6 +44,10 @@ struct SearchOptions {
   int local_evaluations = 200;   ///< step-map evaluations per local search
   int global_evaluations = 4000; ///< budget of the NLopt global algorithms
   unsigned seed = 1;             ///< which Sobol points / NLopt's random stream
+  /// Threads for the multistart's starts (the calling thread among them; 0: as many as
+  /// the hardware runs at once). The result is the same for any count. Ipopt polishes
+  /// take turns whatever the count (its lock, shooting.hpp); MLSL and CRS2 run on one.
+  int threads = 0;
   /// Local minima with max |P(x) - x| below this are polished.
   double candidate_defect = 2e-2;
   /// Two gaits are the same when their fixed points differ by less than this (max norm).
