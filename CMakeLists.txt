@@ -19,6 +19,11 @@ option(GAITCYCLE_BUILD_EXAMPLES "Build the examples in-tree" ${GAITCYCLE_IS_TOP_
 option(GAITCYCLE_INSTALL "Generate gaitcycle's install rules" ${GAITCYCLE_IS_TOP_LEVEL})
 # Ipopt 3.11 makes two getrusage system calls for every timed task (src/ipopt_clock.cpp).
 option(GAITCYCLE_IPOPT_WALL_CLOCK "Replace Ipopt's getrusage clocks by the steady clock" ON)
+# The tool's start-up is mostly the dynamic loader's work on Ipopt's 18 shared libraries
+# (README, Benchmarks): link what Debian ships as archives into the tool itself.
+option(GAITCYCLE_STATIC_CLI
+  "Link Ipopt, MUMPS, LAPACK, BLAS, the Fortran and C++ runtimes into the gaitcycle tool (static gaitcycle only)"
+  ${GAITCYCLE_IS_TOP_LEVEL})
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -158,6 +163,10 @@ if(GAITCYCLE_BUILD_CLI)
   target_link_libraries(gaitcycle_cli PRIVATE gaitcycle gaitcycle_walkers
     nlohmann_json::nlohmann_json CLI11::CLI11)
   gaitcycle_set_warnings(gaitcycle_cli)
+  if(GAITCYCLE_STATIC_CLI AND NOT BUILD_SHARED_LIBS)
+    include(cmake/GaitcycleStaticSolvers.cmake)
+    gaitcycle_link_solvers_statically(gaitcycle_cli)
+  endif()
   if(BUILD_SHARED_LIBS)
     file(RELATIVE_PATH _gaitcycle_bin_to_lib
       ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
