@@ -3,10 +3,11 @@
 # Links Ipopt and what it needs into an executable from Debian's static archives: Ipopt
 # (coinor-libipopt-dev), the sequential MUMPS with its PORD ordering and MPI stub
 # (libmumps-seq-dev), LAPACK and the reference BLAS (liblapack-dev, libblas-dev), the
-# Fortran runtime (gfortran's libgfortran.a, libquadmath.a), and the C++ and GCC runtimes.
-# What Debian ships only shared stays shared: SCOTCH (MUMPS's orderings, through esmumps),
-# NLopt, libc, libm. That takes the tool from 20 shared libraries to 10, and the dynamic
-# loader's work with them (README, Benchmarks). Ipopt's clocks (src/ipopt_clock.cpp) are
+# Fortran runtime (gfortran's libgfortran.a, libquadmath.a), SCOTCH with esmumps and its
+# compressors (libscotch-dev, zlib1g-dev, libbz2-dev, liblzma-dev; shared if they are
+# missing), and the C++ and GCC runtimes. What Debian ships only shared stays shared:
+# NLopt, libc, libm. That takes the tool from 20 shared libraries to 3, and most of the
+# dynamic loader's work with them (README, Benchmarks). Ipopt's clocks (src/ipopt_clock.cpp) are
 # then replaced with -Wl,--wrap. If an archive is missing, the executable stays as it was
 # (Ipopt shared) and a status message says so.
 function(gaitcycle_link_solvers_statically target)
@@ -28,16 +29,27 @@ function(gaitcycle_link_solvers_statically target)
     endif()
     list(APPEND _archives ${_path})
   endforeach()
+  # SCOTCH (MUMPS's orderings, through esmumps) and the compressors it reads graphs with:
+  # static from libscotch-dev if it is installed, else shared (libscotch-7.0 alone has no
+  # unversioned name).
   set(_shared)
-  foreach(_name esmumps scotch scotcherr)
-    # Debian's libscotch-7.0 has no unversioned symlink without libscotch-dev.
-    find_library(GAITCYCLE_SHARED_${_name} NAMES ${_name} ${_name}-7.0)
-    if(NOT GAITCYCLE_SHARED_${_name})
-      message(STATUS "gaitcycle: lib${_name} not found: ${target} links Ipopt shared")
-      return()
-    endif()
-    list(APPEND _shared ${GAITCYCLE_SHARED_${_name}})
+  set(_scotch)
+  foreach(_name esmumps scotch scotcherr z bz2 lzma)
+    find_library(GAITCYCLE_STATIC_${_name} NAMES lib${_name}.a)
+    list(APPEND _scotch ${GAITCYCLE_STATIC_${_name}})
   endforeach()
+  if(_scotch MATCHES "NOTFOUND")
+    foreach(_name esmumps scotch scotcherr)
+      find_library(GAITCYCLE_SHARED_${_name} NAMES ${_name} ${_name}-7.0)
+      if(NOT GAITCYCLE_SHARED_${_name})
+        message(STATUS "gaitcycle: lib${_name} not found: ${target} links Ipopt shared")
+        return()
+      endif()
+      list(APPEND _shared ${GAITCYCLE_SHARED_${_name}})
+    endforeach()
+  else()
+    list(APPEND _archives ${_scotch})
+  endif()
   # The archives come after the target's own libraries (libgaitcycle.a among them) and
   # before the shared Ipopt that libgaitcycle.a's link interface appends, so they resolve
   # its references; --as-needed then drops the shared libraries nothing needs.

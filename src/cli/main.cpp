@@ -1,5 +1,7 @@
 // gaitcycle: find, simulate and list the periodic gaits of passive walkers.
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -21,6 +23,13 @@ void add_set_option(CLI::App& command, std::vector<std::string>& sets) {
 
 int main(int argc, char** argv) {
   using namespace gaitcycle::cli;
+  // glibc returns freed memory above 128 KB to the kernel at once (and maps big blocks
+  // afresh every time): MUMPS allocates and frees its working space at every
+  // factorisation, and each new page is a fault. Keeping what was freed took a `find` of
+  // the default problem from 28-29 to 24 ms of CPU (README, Benchmarks).
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TOP_PAD, 4 << 20);
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
   app.require_subcommand(1);
 
