@@ -95,6 +95,7 @@ add_library(gaitcycle_walkers
   problems/walkers/make_compass.cpp
   problems/walkers/make_curved.cpp
   problems/walkers/make_flat.cpp
+  problems/walkers/make_kneed.cpp
 )
 add_library(gaitcycle::walkers ALIAS gaitcycle_walkers)
 target_include_directories(gaitcycle_walkers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/problems/walkers)

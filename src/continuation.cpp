@@ -59,7 +59,9 @@ class Branch {
       cached_ = false;
       const ModelInfo& info = model_.info();
       if (!info.parameters[index_].accepts(y[n_])) return false;
-      StepResult step = simulate_step(model_, y.head(n_), params(y[n_]), integrator_,
+      const Eigen::VectorXd p = params(y[n_]);
+      if (!model_.parameter_conflict(p.data()).empty()) return false;
+      StepResult step = simulate_step(model_, y.head(n_), p, integrator_,
                                       Sensitivity::kStateAndParameters);
       if (!step.completed()) return false;
       cached_F_ = step.x_end - y.head(n_);

@@ -47,6 +47,10 @@ void check_dimensions(const HybridModel& model, const Eigen::VectorXd& x,
   if (p.size() != info.parameter_count())
     throw InvalidInput("parameter vector has " + std::to_string(p.size()) + " entries; model '" +
                        info.name + "' has " + std::to_string(info.parameter_count()));
+  for (int i = 0; i < info.parameter_count(); ++i)
+    validate_parameter(info.parameters[i], p[i], info.name);
+  const std::string conflict = model.parameter_conflict(p.data());
+  if (!conflict.empty()) throw InvalidInput("model '" + info.name + "': " + conflict);
 }
 
 namespace {

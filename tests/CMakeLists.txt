@@ -18,6 +18,7 @@ add_executable(gaitcycle_tests
   test_cli.cpp
   test_dop853.cpp
   test_trust.cpp
+  test_kneed.cpp
   test_cli_trust.cpp
   test_sweep.cpp
   test_plot.cpp

@@ -27,6 +27,7 @@ Eigen::VectorXd section_start(const ModelCase& c) {
   if (c.label == "rimless_wheel") return vec({c.p[0] - c.p[1], 0.36});
   if (c.label == "compass_goswami" || c.label == "curved") return vec({0.27, 0.54, -0.349, -0.228});
   if (c.label == "compass_heavy_legs") return vec({0.17, 0.34, -0.35, -0.07});
+  if (c.label == "kneed") return vec({0.24, -0.24, -0.355, -0.02});
   return vec({0.2, 0.4, -0.2, -0.0158});
 }
 
@@ -52,12 +53,27 @@ TEST_P(StepMapJacobian, MatchesFiniteDifferences) {
     return out;
   };
   const Eigen::MatrixXd fd_x = richardson_difference(P_and_T_of_x, x0, kFdScale);
-  const Eigen::MatrixXd fd_p = richardson_difference(P_and_T_of_p, c.p, kFdScale);
   const Eigen::Index n = x0.size();
   EXPECT_TRUE(matrices_near(step.dP_dx, fd_x.topRows(n), kStepMapTol)) << c.label << " dP/dx";
   EXPECT_TRUE(matrices_near(step.dT_dx, fd_x.bottomRows(1), kStepMapTol)) << c.label << " dT/dx";
-  EXPECT_TRUE(matrices_near(step.dP_dp, fd_p.topRows(n), kStepMapTol)) << c.label << " dP/dp";
-  EXPECT_TRUE(matrices_near(step.dT_dp, fd_p.bottomRows(1), kStepMapTol)) << c.label << " dT/dp";
+  // d/dp column by column, for the parameters that can change alone (the kneed walker's
+  // segment lengths must keep adding up to the leg: HybridModel::parameter_conflict).
+  int columns = 0;
+  for (Eigen::Index j = 0; j < c.p.size(); ++j) {
+    Eigen::VectorXd moved = c.p;
+    moved[j] += 1e-3;
+    if (!model.parameter_conflict(moved.data()).empty()) continue;
+    ++columns;
+    auto of_pj = [&](const Eigen::VectorXd& pj) {
+      Eigen::VectorXd pp = c.p;
+      pp[j] = pj[0];
+      return P_and_T_of_p(pp);
+    };
+    const Eigen::MatrixXd fd_p = richardson_difference(of_pj, c.p.segment(j, 1), kFdScale);
+    EXPECT_TRUE(matrices_near(step.dP_dp.col(j), fd_p.topRows(n), kStepMapTol)) << c.label << " dP/dp_" << j;
+    EXPECT_TRUE(matrices_near(step.dT_dp.col(j), fd_p.bottomRows(1), kStepMapTol)) << c.label << " dT/dp_" << j;
+  }
+  EXPECT_GE(columns, 1);
 
   // State-only sensitivities give the same dP/dx.
   const StepResult state_only = simulate_step(model, x0, c.p, tight(), Sensitivity::kState);
@@ -71,6 +87,9 @@ TEST_P(StepMapJacobian, MatchesFiniteDifferences) {
 TEST_P(StepMapJacobian, FlowDirectionIsInTheKernel) {
   // A shift along the flow only delays the step: DP f(x0) = 0 for any start x0.
   const ModelCase& c = GetParam();
+  // Only where phase 0 uses the section's coordinates (no entry map), so that a shift
+  // along phase 0's flow stays a section-sized state.
+  if (c.model->info().phase_dim(0) != c.model->info().state_dim()) GTEST_SKIP();
   const Eigen::VectorXd x0 = section_start(c);
   const StepResult step = simulate_step(*c.model, x0, c.p, tight(), Sensitivity::kState);
   ASSERT_TRUE(step.completed());

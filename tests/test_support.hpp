@@ -71,6 +71,11 @@ struct ModelCase {
   std::shared_ptr<const HybridModel> model;
   Eigen::VectorXd x;  ///< near the model's gait, inside a step
   Eigen::VectorXd p;
+  /// Models whose phases have their own sizes: a state inside each phase (else x for all).
+  std::vector<Eigen::VectorXd> phase_x = {};
+
+  /// A state of phase k.
+  const Eigen::VectorXd& state_of_phase(int k) const { return phase_x.empty() ? x : phase_x[k]; }
 };
 
 inline void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.label; }
@@ -98,6 +103,10 @@ inline std::vector<ModelCase> model_cases() {
        vec({0.03, 0.5, 0.5, 0.05, 0.08})},
       {"rimless_wheel", std::make_shared<rimless::RimlessWheelModel>(), vec({0.1, 0.4}),
        vec({0.08, M_PI / 8})},
+      // Mid-swing with the knee bent, then locked (Hsu Chen's walker, kneed_hsu_chen.json).
+      {"kneed", registry.create("kneed"), vec({0.1, -0.1, -0.35, 0.02}),
+       vec({0.5, 0.5, 0.05, 0.375, 0.125, 0.175, 0.325, 0.0504}),
+       {vec({0.1, -0.1, -0.4, -0.35, 0.5, 1.5}), vec({-0.05, 0.2, -0.3, 0.4})}},
   };
 }
 

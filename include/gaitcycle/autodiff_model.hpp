@@ -21,6 +21,7 @@
 ///   template <class T> static T warm_start_guard(int phase, const State<T>&, const Params<T>&);
 ///   static State<double> warm_start_reset(int phase, const State<double>&, const Params<double>&);
 ///   static bool complete_section_state(State<double>&, const Params<double>&);
+///   static std::string parameter_conflict(const Params<double>&);  // "" when valid
 ///   static constexpr int kSearchDimension;  // with
 ///   static bool search_point(const double* u, const Params<double>&, State<double>& x);
 ///   template <class T> static CenterOfMass<T> center_of_mass(int phase, const State<T>&, const Params<T>&);
@@ -80,6 +81,14 @@ struct HasSearchMap<W, std::void_t<decltype(W::kSearchDimension),
                                        std::declval<const double*>(),
                                        std::declval<const Eigen::Matrix<double, W::kParamDim, 1>&>(),
                                        std::declval<Eigen::Matrix<double, W::kStateDim, 1>&>()))>>
+    : std::true_type {};
+
+/// Whether walker W defines the optional `parameter_conflict(p)`.
+template <class W, class = void>
+struct HasParameterConflict : std::false_type {};
+template <class W>
+struct HasParameterConflict<W, std::void_t<decltype(W::parameter_conflict(
+                                   std::declval<const Eigen::Matrix<double, W::kParamDim, 1>&>()))>>
     : std::true_type {};
 
 /// Position and velocity of a walker's centre of mass, in the frame of BodyState.
@@ -194,6 +203,14 @@ class AutoDiffModel final : public HybridModel {
       (void)x, (void)p;
       return true;
     }
+  }
+
+  /// Walker::parameter_conflict(p) if the walker defines one, else empty.
+  std::string parameter_conflict(const double* p) const override {
+    if constexpr (HasParameterConflict<Walker>::value)
+      return Walker::parameter_conflict(AsParams(p));
+    (void)p;
+    return {};
   }
 
   bool body_state(int phase, const double* x, const double* p, BodyState& out) const override {

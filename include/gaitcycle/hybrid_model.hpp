@@ -149,6 +149,14 @@ class HybridModel {
       for (int k = 0; k < n * m; ++k) dzdp[k] = 0.0;
   }
 
+  /// Optional: why the parameters p, each inside its declared range, do not make a valid
+  /// model together (e.g. leg segments that do not add up to the leg length), in one line
+  /// naming them; empty when they do. Every solver checks it with the ranges.
+  virtual std::string parameter_conflict(const double* p) const {
+    (void)p;
+    return {};
+  }
+
   /// Whether the walker has fallen at state x[n_k] during the phase.
   virtual FallKind check_fall(int phase, const double* x, const double* p) const = 0;
 

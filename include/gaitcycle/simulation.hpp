@@ -133,8 +133,9 @@ WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
                          const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
                          const TrajectoryRecorder* recorder = nullptr);
 
-/// Checks that x has the model's state size and finite entries, and p the parameter size;
-/// throws InvalidInput naming `what` otherwise.
+/// Checks that x has the model's state size and finite entries, and p the parameter size
+/// with every parameter inside its declared range and no HybridModel::parameter_conflict;
+/// throws InvalidInput naming `what` (or the parameter) otherwise. Every solver calls it.
 void check_dimensions(const HybridModel& model, const Eigen::VectorXd& x,
                       const Eigen::VectorXd& p, const std::string& what);
 

@@ -72,15 +72,21 @@ inline bool biped_search_region(double gamma, double b, BipedSearchRegion& r) {
   return true;
 }
 
+/// The point u in [0, 1]^3 of a BipedSearchRegion: [theta_st, theta_st_dot, phi_dot].
+inline Eigen::Vector3d biped_search_coordinates(const double* u, const BipedSearchRegion& r) {
+  const double theta = r.theta_lo * std::pow(r.theta_hi / r.theta_lo, u[0]);
+  return {theta, -theta * r.rate_lo * std::pow(r.rate_hi / r.rate_lo, u[1]),
+          theta * (r.swing_lo + (r.swing_hi - r.swing_lo) * u[2])};
+}
+
 /// The search map of a biped Walker (u in [0, 1]^3, see BipedSearchRegion): theta_st,
 /// theta_st_dot and phi_dot from u, phi from the section (Walker::complete_section_state).
 template <class Walker, class P>
 bool biped_search_point(const double* u, const P& p, double b, Eigen::Matrix<double, 4, 1>& x) {
   BipedSearchRegion r;
   if (!biped_search_region(p[0], b, r)) return false;
-  const double theta = r.theta_lo * std::pow(r.theta_hi / r.theta_lo, u[0]);
-  x << theta, 2.0 * theta, -theta * r.rate_lo * std::pow(r.rate_hi / r.rate_lo, u[1]),
-      theta * (r.swing_lo + (r.swing_hi - r.swing_lo) * u[2]);
+  const Eigen::Vector3d c = biped_search_coordinates(u, r);
+  x << c[0], 2.0 * c[0], c[1], c[2];
   return Walker::complete_section_state(x, p);
 }
 

@@ -9,6 +9,7 @@ void register_builtin_models(ModelRegistry& registry) {
   registry.add("compass", make_compass);
   registry.add("curved", make_curved);
   registry.add("flat", make_flat);
+  registry.add("kneed", make_kneed);
 }
 
 ModelRegistry builtin_registry() {

@@ -13,5 +13,6 @@ std::shared_ptr<const HybridModel> make_simplest();
 std::shared_ptr<const HybridModel> make_compass();
 std::shared_ptr<const HybridModel> make_curved();
 std::shared_ptr<const HybridModel> make_flat();
+std::shared_ptr<const HybridModel> make_kneed();
 
 }  // namespace gaitcycle::walkers
