@@ -11,6 +11,8 @@
 #include <limits>
 
 #include "format.hpp"
+#include <stdexcept>
+
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
 #include "gaitcycle/stability.hpp"
@@ -18,6 +20,12 @@
 
 namespace gaitcycle {
 namespace {
+
+// A bifurcation that could not be pinned down (its corrector failed): the branch goes on.
+// Its own type, so that a model's exception is never mistaken for it.
+struct LocateFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // A branch point from a completed step from x (with dP/dx).
 BranchPoint branch_point_from_step(const HybridModel& model, const Eigen::VectorXd& x,
@@ -272,7 +280,7 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
     };
     auto tau = [&](double s) {
       Eigen::VectorXd ys;
-      if (!point_at(s, ys)) throw std::runtime_error("corrector failed while locating");
+      if (!point_at(s, ys)) throw LocateFailed("corrector failed while locating");
       return test_functions(branch.point(ys).multipliers)[kind];
     };
     std::uintmax_t iterations = 60;
@@ -343,7 +351,7 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
         const Eigen::VectorXd secant = (y_new - y).normalized();
         try {
           locate(kind, y, secant, (y_new - y).norm());
-        } catch (const std::exception&) {
+        } catch (const LocateFailed&) {
           // Not located: the branch points on both sides are still reported.
         }
       }

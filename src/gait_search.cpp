@@ -6,6 +6,7 @@
 #include <boost/random/sobol.hpp>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
@@ -85,6 +86,21 @@ class Defect {
     return (step.x_end - x_).squaredNorm();
   }
 
+  /// operator() for NLopt, whose C++ wrapper would turn any exception into its own
+  /// failure: a model's exception is kept here (and NLopt stopped) for rethrow_model_error.
+  double from_nlopt(const double* u) {
+    try {
+      return (*this)(u);
+    } catch (...) {
+      if (!model_error_) model_error_ = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  }
+  /// After an NLopt run: the model's exception, if it threw one, reaches the caller.
+  void rethrow_model_error() const {
+    if (model_error_) std::rethrow_exception(model_error_);
+  }
+
   int evaluations = 0;
   int falls = 0;
   static constexpr double kFallPenalty = 1e2;
@@ -95,10 +111,11 @@ class Defect {
   const Eigen::VectorXd& p_;
   const IntegratorOptions& integrator_;
   Eigen::VectorXd x_;
+  std::exception_ptr model_error_;
 };
 
 double nlopt_objective(unsigned, const double* z, double*, void* data) {
-  return (*static_cast<Defect*>(data))(z);
+  return static_cast<Defect*>(data)->from_nlopt(z);
 }
 
 // One local minimisation from z (in place); returns the defect at the end.
@@ -119,6 +136,7 @@ double local_search(nlopt::algorithm algorithm, Defect& defect, const std::vecto
   try {
     opt.optimize(z, value);
   } catch (const std::exception&) {
+    defect.rethrow_model_error();
     // NLopt's roundoff-limited and forced stops still leave its best point in z.
     value = defect(z.data());
   }
@@ -275,7 +293,7 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       } recorder{&defect, {}};
       auto recording = [](unsigned m, const double* z, double*, void* data) {
         auto* r = static_cast<Recorder*>(data);
-        const double v = (*r->defect)(z);
+        const double v = r->defect->from_nlopt(z);
         if (v < 1e-6) {  // keep one point per cluster: nearby points polish to the same gait
           bool near = false;
           for (const auto& [q, qv] : r->points) {
@@ -300,6 +318,7 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       try {
         opt.optimize(u, value);
       } catch (const std::exception&) {
+        defect.rethrow_model_error();  // else NLopt's own stops: its points are kept
       }
       result.local_searches = 1;
       keep_if_small(u, value);

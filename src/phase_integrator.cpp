@@ -214,7 +214,9 @@ PhaseRun integrate_phase(const HybridModel& model, const Eigen::VectorXd& x0,
   while (true) {
     try {
       dense.do_step(std::ref(system));
-    } catch (const std::exception& e) {
+    } catch (const boost::numeric::odeint::odeint_error& e) {
+      // The integrator's own failures (step size underflow, no progress) are a status; any
+      // other exception is the model's (or a bug) and reaches the caller.
       return finish(StepStatus::kIntegrationFailed, dense.current_time(), dense.current_state(),
                     std::string("integrator failed ") + at_time(phase, dense.current_time()) +
                         ": " + e.what());

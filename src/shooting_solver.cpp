@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <mutex>
@@ -121,6 +122,14 @@ class ShootingTnlp : public Ipopt::TNLP {
     iterations_ = ip_data ? ip_data->iter_count() : 0;
   }
 
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !model_error_;
+  }
+
+  /// The exception a model threw during the solve, if any.
+  std::exception_ptr model_error() const { return model_error_; }
   const Eigen::VectorXd& solution() const { return z_; }
   double violation() const { return violation_; }
   int iterations() const { return iterations_; }
@@ -138,7 +147,14 @@ class ShootingTnlp : public Ipopt::TNLP {
     if (!new_x && valid_) return true;
     const Eigen::Map<const Eigen::VectorXd> z(x, n);
     jac_.resize(problem_.jacobian_rows().size());
-    valid_ = problem_.evaluate(z, c_, jac_.data(), &error_);
+    try {
+      valid_ = problem_.evaluate(z, c_, jac_.data(), &error_);
+    } catch (...) {
+      // Ipopt would report a model's exception as its own failure: keep it, stop Ipopt
+      // (intermediate_callback) and rethrow it to the caller after the solve.
+      if (!model_error_) model_error_ = std::current_exception();
+      valid_ = false;
+    }
     return valid_;
   }
 
@@ -147,6 +163,7 @@ class ShootingTnlp : public Ipopt::TNLP {
   std::vector<double> jac_;
   bool valid_ = false;
   std::string error_;
+  std::exception_ptr model_error_;
   double violation_ = 0.0;
   int iterations_ = 0;
 };
@@ -248,6 +265,7 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   }
   Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  if (tnlp->model_error()) std::rethrow_exception(tnlp->model_error());
   run.status = ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   run.z = tnlp->solution();

@@ -19,6 +19,7 @@ add_executable(gaitcycle_tests
   test_dop853.cpp
   test_trust.cpp
   test_kneed.cpp
+  test_model_errors.cpp
   test_cli_trust.cpp
   test_sweep.cpp
   test_plot.cpp
@@ -64,3 +65,23 @@ add_test(NAME docs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.sh
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/doc "${GAITCYCLE_DOXYGEN}")
 set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 300)
+
+# Every public header compiles on its own, first in its translation unit: it includes what
+# it uses, and so also what it throws (errors.hpp). Built with the tests, so a header that
+# leans on an earlier include fails the build, and with it CI.
+file(GLOB_RECURSE gaitcycle_public_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/gaitcycle/*.hpp)
+set(gaitcycle_header_sources)
+foreach(header IN LISTS gaitcycle_public_headers)
+  string(MAKE_C_IDENTIFIER "${header}" name)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+  file(GENERATE OUTPUT ${source} CONTENT "#include \"${header}\"\n")
+  list(APPEND gaitcycle_header_sources ${source})
+endforeach()
+add_library(gaitcycle_header_check OBJECT ${gaitcycle_header_sources})
+target_link_libraries(gaitcycle_header_check PRIVATE gaitcycle)
+add_dependencies(gaitcycle_tests gaitcycle_header_check)
+
+# Headers that say they throw InvalidInput (or another gaitcycle error) include errors.hpp.
+add_test(NAME header_includes_what_it_throws
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/header_throws_test.sh ${PROJECT_SOURCE_DIR}/include/gaitcycle)

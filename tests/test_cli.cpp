@@ -228,13 +228,19 @@ TEST(Cli, ModelsListsParameters) {
   const CliRun r = run("models --json");
   ASSERT_EQ(r.exit_code, 0);
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 4u);
+  ASSERT_EQ(j.size(), 5u);
   EXPECT_EQ(j[0]["name"], "compass");
   EXPECT_EQ(j[0]["params"][1]["name"], "beta");
   EXPECT_EQ(j[1]["name"], "curved");
   EXPECT_EQ(j[1]["params"][3]["name"], "r");
   EXPECT_EQ(j[2]["name"], "flat");
   EXPECT_EQ(j[2]["phase_names"].size(), 2u);
+  // Phases of their own size list their own states.
+  EXPECT_EQ(j[3]["name"], "kneed");
+  EXPECT_EQ(j[3]["state_names"].size(), 4u);
+  ASSERT_EQ(j[3]["phase_state_names"].size(), 2u);
+  EXPECT_EQ(j[3]["phase_state_names"][0].size(), 6u);
+  EXPECT_EQ(j[3]["phase_state_names"][1].size(), 4u);
 }
 
 }  // namespace

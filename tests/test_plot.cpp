@@ -148,6 +148,28 @@ TEST_F(Plot, AnglesStartAtTheFixedPointFindReports) {
   expect_redrawn_identically(dir, "angles.png");
 }
 
+TEST_F(Plot, PhasesOfTheirOwnSizeAreDrawnByName) {
+  // The kneed walker's free-knee phase has 6 coordinates, its section 4: every sample and
+  // event is written in the section's columns by name (theta_st_dot is the section's
+  // third coordinate but the unlocked phase's fourth, after theta_shank).
+  const auto found = json_of(run("find " + problem("kneed_hsu_chen.json") + " --json"));
+  const std::string dir = fresh_dir("kneed_angles");
+  const CliRun r = run("plot angles " + problem("kneed_hsu_chen.json") + " --out " + dir + "/angles.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const DataSets data = read_data(dir + "/angles.dat");
+  ASSERT_EQ(data.size(), 2u);
+  const DataRow& first = data[0].front();
+  ASSERT_EQ(first.fields.size(), 7u) << "time step phase + the section's 4 coordinates";
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_NEAR(first[3 + i], found["fixed_point"][i].get<double>(), 1e-12) << i;
+  // Two events per step (knee strike, heel strike); the heel strike lands on the section:
+  // theta_thigh+ = -theta_st+.
+  ASSERT_EQ(data[1].size(), 6u);
+  const DataRow& heel = data[1][1];
+  EXPECT_EQ(heel[2], 1.0) << "phase locked";
+  EXPECT_NEAR(heel[3 + 4 + 1], -heel[3 + 4 + 0], 1e-9);
+}
+
 TEST_F(Plot, PhasePlaneCycleClosesThroughTheImpact) {
   // Curved feet (r = 0.05), as an SVG, over one step: the heel strike's jump lands on the
   // fixed point again.

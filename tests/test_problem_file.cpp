@@ -65,7 +65,7 @@ TEST(ProblemFile, BadInputNamesTheProblem) {
   EXPECT_MESSAGE_HAS(error_of("[1, 2]"), "must be a JSON object");
   EXPECT_MESSAGE_HAS(error_of("{}"), "'model' is missing");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"), "unknown model 'biped9'");
-  EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"), "compass, curved, flat, simplest");
+  EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"), "compass, curved, flat, kneed, simplest");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": 3})"), "'model' = 3: must be a string");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "tolerence": 1})"),
                      "'tolerence' is not a known field");

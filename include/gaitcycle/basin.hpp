@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/simulation.hpp"
 

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/simulation.hpp"

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/shooting.hpp"
 #include "gaitcycle/simulation.hpp"

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 
 namespace gaitcycle {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
+
 namespace gaitcycle {
 
 /// One named model parameter: meaning, default and accepted range.

@@ -54,6 +54,7 @@ namespace gaitcycle {
 
 namespace phased_detail {
 
+/// A fixed-size column vector.
 template <class T, int N>
 using Vec = Eigen::Matrix<T, N, 1>;
 
@@ -101,8 +102,8 @@ struct HasFrameShift<Ph, M,
                                                           std::declval<const Vec<double, M>&>()))>>
     : std::true_type {};
 
-// Whether each phase's reset lands in the next phase's size and the last one's on the
-// section.
+/// Whether each phase's reset lands in the next phase's size and the last one's on the
+/// section.
 template <class Phases, int SectionDim, std::size_t... I>
 constexpr bool chained(std::index_sequence<I...>) {
   constexpr std::size_t K = sizeof...(I);

@@ -31,6 +31,7 @@
 #include <optional>
 #include <string>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/model_registry.hpp"
 #include "gaitcycle/continuation.hpp"

@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 
 namespace gaitcycle {

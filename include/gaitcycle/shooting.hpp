@@ -29,6 +29,7 @@
 #include <variant>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/simulation.hpp"
 

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/simulation.hpp"
 

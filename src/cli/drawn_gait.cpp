@@ -87,9 +87,8 @@ WalkTrace trace_walk(const DrawnGait& gait, int steps, double output_dt) {
   WalkTrace trace;
   IntegratorOptions options = gait.integrator;
   options.output_dt = output_dt;
-  const int n = gait.model->info().state_dim();
   const TrajectoryRecorder recorder = [&](const TrajectorySample& s) {
-    trace.samples.push_back({s.time, s.step, s.phase, Eigen::Map<const Eigen::VectorXd>(s.x, n)});
+    trace.samples.push_back({s.time, s.step, s.phase, Eigen::Map<const Eigen::VectorXd>(s.x, s.dim)});
   };
   trace.walk = simulate_walk(*gait.model, gait.x, gait.params, steps, options, &recorder);
   return trace;

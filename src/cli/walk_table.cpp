@@ -1,5 +1,6 @@
 #include "walk_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gaitcycle/errors.hpp"
@@ -29,8 +30,31 @@ std::vector<std::pair<int, int>> angle_rate_pairs(const ModelInfo& info, const s
   return pairs;
 }
 
+namespace {
+
+// The section's coordinates in the states of phase k (whose own coordinates may differ,
+// e.g. the kneed walker's shank while the knee is free): index into them, or -1. Phase
+// K means the section itself (the state after the last reset).
+std::vector<int> section_columns(const ModelInfo& info, int k) {
+  const auto& names = k < info.phase_count() ? info.phase_names_of_state(k) : info.state_names;
+  std::vector<int> index;
+  for (const auto& s : info.state_names) {
+    const auto it = std::find(names.begin(), names.end(), s);
+    index.push_back(it == names.end() ? -1 : int(it - names.begin()));
+  }
+  return index;
+}
+
+void append(std::vector<double>& row, const double* x, const std::vector<int>& index) {
+  for (int i : index) row.push_back(i < 0 ? std::nan("") : x[i]);
+}
+
+}  // namespace
+
 void write_walk_sets(PlotTable& table, const ModelInfo& info, const WalkTrace& trace) {
-  const int n = info.state_dim();
+  const int n = info.state_dim(), K = info.phase_count();
+  std::vector<std::vector<int>> index;  // per phase, and the section after the last
+  for (int k = 0; k <= K; ++k) index.push_back(section_columns(info, k));
   std::vector<std::string> columns = {"time", "step", "phase"};
   for (const auto& s : info.state_names) columns.push_back(s);
   table.begin_set("walk (a curve per phase; the first row is the fixed point at time 0)", columns);
@@ -39,7 +63,9 @@ void write_walk_sets(PlotTable& table, const ModelInfo& info, const WalkTrace& t
     if (k > 0 && (s.step != trace.samples[k - 1].step || s.phase != trace.samples[k - 1].phase))
       table.break_curve();
     std::vector<double> row = {s.time, double(s.step), double(s.phase)};
-    row.insert(row.end(), s.x.data(), s.x.data() + n);
+    // A phase's samples are its own states, but a phase's first one may be the previous
+    // reset's output, a section state (the fixed point, for the first row).
+    append(row, s.x.data(), index[int(s.x.size()) == info.phase_dim(s.phase) ? s.phase : K]);
     table.row(row);
   }
   columns = {"time", "step", "phase"};
@@ -48,8 +74,8 @@ void write_walk_sets(PlotTable& table, const ModelInfo& info, const WalkTrace& t
   table.begin_set("events (the states just before and after each reset)", columns);
   for (const Event& e : trace.walk.events) {
     std::vector<double> row = {e.time, double(e.step), double(e.phase)};
-    row.insert(row.end(), e.x_minus.data(), e.x_minus.data() + n);
-    row.insert(row.end(), e.x_plus.data(), e.x_plus.data() + n);
+    append(row, e.x_minus.data(), index[e.phase]);
+    append(row, e.x_plus.data(), index[e.phase + 1]);
     table.row(row);
   }
   if (trace.walk.events.empty()) {
