@@ -3,6 +3,7 @@
 
 #include <random>
 #include <tuple>
+#include <utility>
 
 #include "test_support.hpp"
 
@@ -15,6 +16,12 @@ constexpr double kJacobianTol = 1e-7;
 
 class ModelJacobians : public ::testing::TestWithParam<ModelCase> {
  protected:
+  // Phase k's sizes: n_k in, n_k+1 out of its reset (the section's after the last phase).
+  std::pair<int, int> sizes(int k) const {
+    const ModelInfo& info = GetParam().model->info();
+    return {info.phase_dim(k), k + 1 < info.phase_count() ? info.phase_dim(k + 1) : info.state_dim()};
+  }
+
   // States of phase k to check: the nominal one and a few random perturbations of it.
   std::vector<Eigen::VectorXd> states(int k) const {
     std::vector<Eigen::VectorXd> out{GetParam().state_of_phase(k)};
@@ -31,12 +38,9 @@ class ModelJacobians : public ::testing::TestWithParam<ModelCase> {
 
 TEST_P(ModelJacobians, FlowMatchesFiniteDifferences) {
   const auto& [label, model, p] = std::tie(GetParam().label, GetParam().model, GetParam().p);
-  const ModelInfo& info = model->info();
-  const int m = info.parameter_count();
-  for (int phase = 0; phase < info.phase_count(); ++phase) {
-    // Phase sizes: n in, n_next out of the reset (the section's after the last phase).
-    const int n = info.phase_dim(phase);
-    const int n_next = phase + 1 < info.phase_count() ? info.phase_dim(phase + 1) : info.state_dim();
+  const int m = model->info().parameter_count();
+  for (int phase = 0; phase < model->info().phase_count(); ++phase) {
+    const int n = sizes(phase).first;
     for (const Eigen::VectorXd& x : states(phase)) {
       Eigen::VectorXd f(n), f_plain(n);
       Eigen::MatrixXd A(n, n), B(n, m);
@@ -65,12 +69,9 @@ TEST_P(ModelJacobians, FlowMatchesFiniteDifferences) {
 
 TEST_P(ModelJacobians, GuardAndResetMatchFiniteDifferences) {
   const auto& [label, model, p] = std::tie(GetParam().label, GetParam().model, GetParam().p);
-  const ModelInfo& info = model->info();
-  const int m = info.parameter_count();
-  for (int phase = 0; phase < info.phase_count(); ++phase) {
-    // Phase sizes: n in, n_next out of the reset (the section's after the last phase).
-    const int n = info.phase_dim(phase);
-    const int n_next = phase + 1 < info.phase_count() ? info.phase_dim(phase + 1) : info.state_dim();
+  const int m = model->info().parameter_count();
+  for (int phase = 0; phase < model->info().phase_count(); ++phase) {
+    const int n = sizes(phase).first, n_next = sizes(phase).second;
     for (const Eigen::VectorXd& x : states(phase)) {
       Eigen::RowVectorXd gx(n), gp(m);
       const double g = model->guard(phase, x.data(), p.data(), gx.data(), gp.data());

@@ -91,6 +91,31 @@ struct HasParameterConflict<W, std::void_t<decltype(W::parameter_conflict(
                                    std::declval<const Eigen::Matrix<double, W::kParamDim, 1>&>()))>>
     : std::true_type {};
 
+/// Throws InvalidInput naming the model if a ModelInfo list `what` has `size` entries where
+/// the walker's compile-time sizes say `expected`: a mismatch would index out of bounds later.
+inline void check_info_size(const ModelInfo& info, const std::string& what, std::size_t size,
+                            std::size_t expected) {
+  if (size != expected)
+    throw InvalidInput("model '" + info.name + "': ModelInfo::" + what + " has " +
+                       std::to_string(size) + " entries, the walker declares " +
+                       std::to_string(expected));
+}
+
+/// Checks a walker's ModelInfo against n section coordinates and m parameters: state
+/// names, parameters, bounds, search box, ivp_start, section_dependent (AutoDiffModel and
+/// PhasedAutoDiffModel, when made).
+inline void check_walker_info(const ModelInfo& info, std::size_t n, std::size_t m) {
+  check_info_size(info, "state_names", info.state_names.size(), n);
+  check_info_size(info, "parameters", info.parameters.size(), m);
+  for (const auto* bounds : {&info.state_lower, &info.state_upper, &info.search_lower,
+                             &info.search_upper, &info.ivp_start})
+    if (!bounds->empty()) check_info_size(info, "state bounds / search box / ivp_start", bounds->size(), n);
+  for (int i : info.section_dependent)
+    if (i < 0 || std::size_t(i) >= n)
+      throw InvalidInput("model '" + info.name + "': ModelInfo::section_dependent index " +
+                         std::to_string(i) + " is not a state coordinate");
+}
+
 /// Position and velocity of a walker's centre of mass, in the frame of BodyState.
 template <class T>
 struct CenterOfMass {
@@ -136,23 +161,9 @@ class AutoDiffModel final : public HybridModel {
   /// Checks Walker::info() against the compile-time sizes: a mismatch would index out of
   /// bounds later. Throws InvalidInput naming the model and the sizes.
   AutoDiffModel() : info_(Walker::info()) {
-    auto check = [&](const char* what, std::size_t size, std::size_t expected) {
-      if (size != expected)
-        throw InvalidInput("model '" + info_.name + "': ModelInfo::" + what + " has " +
-                           std::to_string(size) + " entries, the walker declares " +
-                           std::to_string(expected));
-    };
-    check("state_names", info_.state_names.size(), N);
-    check("parameters", info_.parameters.size(), M);
+    check_walker_info(info_, N, M);
     if (info_.phase_names.empty())
       throw InvalidInput("model '" + info_.name + "': ModelInfo::phase_names is empty");
-    for (const auto* bounds : {&info_.state_lower, &info_.state_upper, &info_.search_lower,
-                               &info_.search_upper, &info_.ivp_start})
-      if (!bounds->empty()) check("state bounds / search box / ivp_start", bounds->size(), N);
-    for (int i : info_.section_dependent)
-      if (i < 0 || i >= N)
-        throw InvalidInput("model '" + info_.name + "': ModelInfo::section_dependent index " +
-                           std::to_string(i) + " is not a state coordinate");
   }
 
   /// Walker::info(), made once at construction.

@@ -139,26 +139,13 @@ class PhasedAutoDiffModel final : public HybridModel {
   /// and of each phase, parameters, phase names). Throws InvalidInput naming the model and
   /// the sizes: a mismatch would index out of bounds later.
   PhasedAutoDiffModel() : info_(Walker::info()) {
-    auto check = [&](const std::string& what, std::size_t size, std::size_t expected) {
-      if (size != expected)
-        throw InvalidInput("model '" + info_.name + "': ModelInfo::" + what + " has " +
-                           std::to_string(size) + " entries, the walker declares " +
-                           std::to_string(expected));
-    };
-    check("state_names", info_.state_names.size(), N);
-    check("parameters", info_.parameters.size(), M);
-    check("phase_names", info_.phase_names.size(), K);
-    check("phase_state_names", info_.phase_state_names.size(), K);
+    check_walker_info(info_, N, M);
+    check_info_size(info_, "phase_names", info_.phase_names.size(), K);
+    check_info_size(info_, "phase_state_names", info_.phase_state_names.size(), K);
     for (int k = 0; k < K; ++k)
-      check("phase_state_names[" + std::to_string(k) + "]", info_.phase_state_names[k].size(),
-            on_phase(k, [](auto ph) { return std::size_t(decltype(ph)::type::kDim); }));
-    for (const auto* bounds : {&info_.state_lower, &info_.state_upper, &info_.search_lower,
-                               &info_.search_upper, &info_.ivp_start})
-      if (!bounds->empty()) check("state bounds / search box / ivp_start", bounds->size(), N);
-    for (int i : info_.section_dependent)
-      if (i < 0 || i >= N)
-        throw InvalidInput("model '" + info_.name + "': ModelInfo::section_dependent index " +
-                           std::to_string(i) + " is not a state coordinate");
+      check_info_size(info_, "phase_state_names[" + std::to_string(k) + "]",
+                      info_.phase_state_names[k].size(),
+                      on_phase(k, [](auto ph) { return std::size_t(decltype(ph)::type::kDim); }));
   }
 
   /// Walker::info(), made once at construction.
