@@ -168,6 +168,13 @@ TEST_F(Plot, PhasesOfTheirOwnSizeAreDrawnByName) {
   const DataRow& heel = data[1][1];
   EXPECT_EQ(heel[2], 1.0) << "phase locked";
   EXPECT_NEAR(heel[3 + 4 + 1], -heel[3 + 4 + 0], 1e-9);
+  // Its walk animates (knees drawn): over 2 to 4 steps the final heel strike fell within a
+  // frame of the previous pose, an empty GIF frame difference that gnuplot refused.
+  for (int steps : {2, 3, 4}) {
+    const CliRun w = run("plot walk " + problem("kneed_hsu_chen.json") + " --steps " + std::to_string(steps) +
+                         " --out " + dir + "/walk" + std::to_string(steps) + ".gif");
+    EXPECT_EQ(w.exit_code, 0) << steps << " steps: " << w.err;
+  }
 }
 
 TEST_F(Plot, PhasePlaneCycleClosesThroughTheImpact) {

@@ -39,6 +39,9 @@ WalkerPoses walker_poses(const DrawnGait& gait, const WalkTrace& trace, double m
     }
     const bool last = k + 1 == trace.samples.size();
     if (s.time <= last_time || (s.time - last_time < min_spacing && !last)) continue;
+    // The last pose (the final event) replaces one closer than the spacing: two nearly
+    // equal frames make an empty difference, which gnuplot's optimised GIF cannot encode.
+    if (last && s.time - last_time < min_spacing && !out.poses.empty()) out.poses.pop_back();
     last_time = s.time;
     Pose pose;
     pose.time = s.time;
