@@ -17,6 +17,12 @@ option(GAITCYCLE_BUILD_TESTS "Build the GoogleTest suite (needs GTest and the CL
 option(GAITCYCLE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_BUILD_EXAMPLES "Build the examples in-tree" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_INSTALL "Generate gaitcycle's install rules" ${GAITCYCLE_IS_TOP_LEVEL})
+# The Python bindings (python/): AUTO builds them in gaitcycle's own build when pybind11 and
+# a Python with numpy are found (python/CMakeLists.txt says which interpreter), ON insists
+# (also as a subproject), OFF never.
+set(GAITCYCLE_PYTHON AUTO CACHE STRING
+  "Build the Python bindings: AUTO (at top level, when pybind11 and numpy are found), ON or OFF")
+set_property(CACHE GAITCYCLE_PYTHON PROPERTY STRINGS AUTO ON OFF)
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -170,6 +176,16 @@ if(GAITCYCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# After the libraries, the CLI and enable_testing(): the bindings build PIC copies of the
+# libraries from their targets' properties, and their tests run the CLI.
+if(GAITCYCLE_PYTHON STREQUAL "AUTO")
+  if(GAITCYCLE_IS_TOP_LEVEL)
+    add_subdirectory(python)
+  endif()
+elseif(GAITCYCLE_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(GAITCYCLE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

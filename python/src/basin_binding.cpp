@@ -1,0 +1,287 @@
+// basin: what `gaitcycle basin` does (run_basin in basin_command.cpp): the gait `find`
+// reports with its defaults, then every start of a two-axis grid walked and classified
+// (compute_basin, on its own worker threads). The grid's results come back as numpy arrays
+// of the grid's shape (second axis x first axis) instead of a CSV file. Ctrl-C stops the
+// workers (BasinRunOptions::stop) and raises KeyboardInterrupt.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "binding_common.hpp"
+#include "default_gait.hpp"
+#include "format.hpp"
+#include "gaitcycle/basin.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/stability.hpp"
+#include "report.hpp"
+
+namespace gaitcycle::python {
+namespace {
+
+constexpr long kMaxThreads = 1024;  // basin_command.cpp's typo guard
+
+// Every core this process may run on (its affinity mask), as the CLI's default.
+int available_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+struct Axis {
+  std::string name;
+  double lo, hi;
+  long count;
+};
+
+std::string axis_text(const Axis& a) {
+  return "('" + a.name + "', " + format_number(a.lo) + ", " + format_number(a.hi) + ", " +
+         std::to_string(a.count) + ")";
+}
+
+std::string free_names(const ModelInfo& info) {
+  std::string names;
+  for (int i = 0; i < info.state_dim(); ++i) {
+    if (std::find(info.section_dependent.begin(), info.section_dependent.end(), i) !=
+        info.section_dependent.end())
+      continue;
+    names += (names.empty() ? "" : ", ") + info.state_names[i];
+  }
+  return names;
+}
+
+int coordinate_named(const std::string& name, const ModelInfo& info, const std::string& what,
+                     const std::string& accepted) {
+  const auto it = std::find(info.state_names.begin(), info.state_names.end(), name);
+  if (it == info.state_names.end())
+    throw InvalidInput(what + ": '" + name + "' is not a state of model '" + info.name +
+                       "'; accepted: " + accepted + " with NAME one of " + free_names(info));
+  return static_cast<int>(it - info.state_names.begin());
+}
+
+BasinAxis make_axis(const Axis& a, const ModelInfo& info) {
+  const std::string what = "grid " + axis_text(a);
+  BasinAxis axis;
+  axis.coordinate = coordinate_named(a.name, info, what, "(NAME, LO, HI, N)");
+  axis.lo = a.lo;
+  axis.hi = a.hi;
+  if (a.count < 1 || a.count > BasinAxis::kMaxCount)
+    throw InvalidInput(what + ": N = " + std::to_string(a.count) + "; accepted: an integer in [1, " +
+                       std::to_string(BasinAxis::kMaxCount) + "]");
+  axis.count = static_cast<int>(a.count);
+  try {
+    check_basin_axis(info, axis);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(what + ": " + e.what());
+  }
+  return axis;
+}
+
+// Iterates near the fixed point get no closer than about residual / (1 - |mu|)
+// (basin_command.cpp's check_tolerance_floor).
+void check_tolerance_floor(double tolerance, const cli::FoundGait& gait, const Stability& stability) {
+  if (!stability.stable) return;
+  const double floor = gait.residual / (1.0 - stability.max_abs_multiplier);
+  if (tolerance <= 10.0 * floor)
+    throw InvalidInput("tolerance=" + format_number(tolerance) +
+                       ": walks cannot settle closer to this gait than about " +
+                       format_number(floor) + " (its residual / (1 - max |multiplier|)); "
+                       "accepted: a tolerance above " + format_number(10.0 * floor));
+}
+
+// The --json summary (basin_command.cpp's summary_json; "out" is null: no file).
+Json summary_json(const Problem& problem, const BasinSpec& spec, int threads,
+                  const cli::FoundGait& gait, const Stability& stability, const BasinRun& run) {
+  const ModelInfo& info = problem.model->info();
+  const std::vector<long> counts = count_outcomes(run.points);
+  Json counts_json = Json::object();
+  for (int o = 0; o < kBasinOutcomeCount; ++o)
+    counts_json[to_string(static_cast<BasinOutcome>(o))] = counts[o];
+  auto axis_json = [&](const BasinAxis& axis) {
+    return Json{{"name", info.state_names[axis.coordinate]},
+                {"lo", axis.lo}, {"hi", axis.hi}, {"count", axis.count}};
+  };
+  Json fixed = Json::object();
+  for (const auto& [coordinate, value] : spec.fixed) fixed[info.state_names[coordinate]] = value;
+  const long computed = static_cast<long>(run.points.size());
+  const double rate = run.seconds > 0.0 ? computed / run.seconds : 0.0;
+  return {{"model", info.name},
+          {"params", cli::params_json(problem)},
+          {"state_names", info.state_names},
+          {"fixed_point", std::vector<double>(gait.x.data(), gait.x.data() + gait.x.size())},
+          {"period", gait.period},
+          {"stable", stability.stable},
+          {"max_abs_multiplier", stability.max_abs_multiplier},
+          {"grid", {axis_json(spec.first), axis_json(spec.second)}},
+          {"fixed", fixed},
+          {"steps", spec.steps},
+          {"tolerance", spec.tolerance},
+          {"points", spec.point_count()},
+          {"shard", {{"index", 0}, {"count", 1}}},
+          {"part_points", run.part_size},
+          {"computed", computed},
+          {"interrupted", run.interrupted},
+          {"counts", counts_json},
+          {"converged_fraction", computed > 0 ? static_cast<double>(counts[0]) / computed : 0.0},
+          {"threads", threads},
+          {"seconds", run.seconds},
+          {"points_per_second", rate},
+          {"points_per_second_per_thread", rate / threads},
+          {"out", nullptr}};
+}
+
+py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
+                  const std::vector<std::pair<std::string, double>>& fix, long steps,
+                  double tolerance, const std::optional<long>& threads_asked) {
+  const Problem& problem = pp.problem;
+  const ModelInfo& info = problem.model->info();
+  BasinSpec spec;
+  if (grid.size() != 2)
+    throw InvalidInput("grid has " + std::to_string(grid.size()) +
+                       " axes; accepted: exactly two, [(NAME, LO, HI, N), (NAME, LO, HI, N)]");
+  spec.first = make_axis(grid[0], info);
+  spec.second = make_axis(grid[1], info);
+  if (spec.first.coordinate == spec.second.coordinate)
+    throw InvalidInput("grid " + axis_text(grid[1]) + ": " + info.state_names[spec.first.coordinate] +
+                       " is already the first axis; accepted: two different coordinates");
+  for (const auto& [name, value] : fix) {
+    const std::string what = "fix " + name + "=" + format_number(value);
+    const int coordinate = coordinate_named(name, info, what, "NAME=VALUE");
+    try {
+      check_free_coordinate(info, coordinate);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(what + ": " + e.what());
+    }
+    if (!std::isfinite(value)) throw InvalidInput(what + ": VALUE: must be a finite number");
+    if (coordinate == spec.first.coordinate || coordinate == spec.second.coordinate)
+      throw InvalidInput(what + ": " + name + " is a grid axis");
+    for (const auto& earlier : spec.fixed)
+      if (earlier.first == coordinate) throw InvalidInput(what + ": " + name + " is fixed twice");
+    spec.fixed.emplace_back(coordinate, value);
+  }
+  if (steps < 1 || steps > BasinSpec::kMaxSteps)
+    throw InvalidInput("steps=" + std::to_string(steps) + ": accepted: an integer in [1, " +
+                       std::to_string(BasinSpec::kMaxSteps) + "]");
+  spec.steps = static_cast<int>(steps);
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+    throw InvalidInput("tolerance=" + format_number(tolerance) +
+                       ": accepted: a finite number > 0 (max-norm distance to the fixed point)");
+  spec.tolerance = tolerance;
+  if (threads_asked && (*threads_asked < 1 || *threads_asked > kMaxThreads))
+    throw InvalidInput("threads=" + std::to_string(*threads_asked) + ": accepted: an integer in [1, " +
+                       std::to_string(kMaxThreads) + "]");
+  const int threads = threads_asked ? static_cast<int>(*threads_asked) : available_cores();
+
+  std::string warm_start, failure;
+  std::optional<cli::FoundGait> gait;
+  Stability stability;
+  BasinRun run;
+  std::exception_ptr error;
+  std::optional<py::error_already_set> interrupt;
+  {
+    py::gil_scoped_release release;
+    gait = cli::default_gait(problem, warm_start, failure);
+    if (gait) {
+      stability = analyze_stability(*problem.model, gait->x, problem.params, gait->dP_dx);
+      check_tolerance_floor(spec.tolerance, *gait, stability);
+      // The grid on a thread of its own, so that this one can watch for Ctrl-C.
+      std::atomic<bool> stop{false};
+      BasinRunOptions options;
+      options.threads = threads;
+      options.stop = &stop;
+      std::mutex mutex;
+      std::condition_variable finished;
+      bool done = false;
+      std::thread worker([&] {
+        try {
+          run = compute_basin(*problem.model, problem.params, gait->x, spec, problem.integrator, options);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+        finished.notify_all();
+      });
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) {
+        if (interrupt) continue;
+        lock.unlock();
+        {
+          py::gil_scoped_acquire acquire;
+          if (PyErr_CheckSignals() != 0) {
+            interrupt.emplace();  // fetches the pending KeyboardInterrupt
+            stop = true;
+          }
+        }
+        lock.lock();
+      }
+      lock.unlock();
+      worker.join();
+    }
+  }
+  if (interrupt) throw std::move(*interrupt);
+  if (error) std::rethrow_exception(error);
+
+  py::dict d;
+  if (!gait) {
+    d["ok"] = false;
+    d["failure"] = no_gait(problem, failure);
+    d["json"] = py::none();
+    return d;
+  }
+  const long n1 = spec.first.count, n2 = spec.second.count;
+  py::array_t<std::uint8_t> outcome({n2, n1});
+  py::array_t<int> walked({n2, n1});
+  py::array_t<double> distance({n2, n1});
+  auto o = outcome.mutable_data();
+  auto s = walked.mutable_data();
+  auto dist = distance.mutable_data();
+  for (long i = 0; i < n1 * n2; ++i) {
+    const bool have = i < static_cast<long>(run.points.size());
+    o[i] = have ? static_cast<std::uint8_t>(run.points[i].outcome) : 255;
+    s[i] = have ? run.points[i].steps : -1;
+    dist[i] = have ? run.points[i].distance : std::numeric_limits<double>::quiet_NaN();
+  }
+  py::array_t<double> first(n1), second(n2);
+  for (long i = 0; i < n1; ++i) first.mutable_data()[i] = spec.first.value(static_cast<int>(i));
+  for (long i = 0; i < n2; ++i) second.mutable_data()[i] = spec.second.value(static_cast<int>(i));
+  py::list outcome_names;
+  for (int k = 0; k < kBasinOutcomeCount; ++k) outcome_names.append(to_string(static_cast<BasinOutcome>(k)));
+  d["ok"] = true;
+  d["failure"] = "";
+  d["json"] = to_python(summary_json(problem, spec, threads, *gait, stability, run));
+  d["warm_start"] = warm_start;
+  d["outcome"] = outcome;
+  d["steps"] = walked;
+  d["distance"] = distance;
+  d["values"] = py::make_tuple(first, second);
+  d["outcome_names"] = py::tuple(outcome_names);
+  d["gait_residual"] = gait->residual;
+  d["multipliers"] = stability.section_multipliers;
+  return d;
+}
+
+}  // namespace
+
+void bind_basin(py::module_& m) {
+  m.def("basin", [](const PyProblem& pp, const std::vector<std::tuple<std::string, double, double, long>>& grid,
+                    const std::vector<std::pair<std::string, double>>& fix, long steps, double tolerance,
+                    const std::optional<long>& threads) {
+          std::vector<Axis> axes;
+          for (const auto& [name, lo, hi, count] : grid) axes.push_back({name, lo, hi, count});
+          return basin_py(pp, axes, fix, steps, tolerance, threads);
+        },
+        py::arg("problem"), py::arg("grid"), py::arg("fix"), py::arg("steps"),
+        py::arg("tolerance"), py::arg("threads"), "gaitcycle basin (see gaitcycle.basin).");
+}
+
+}  // namespace gaitcycle::python

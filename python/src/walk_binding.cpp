@@ -1,0 +1,88 @@
+// simulate: what `gaitcycle simulate` does (a walk of several steps from the guess or a
+// state), with the trajectory as numpy arrays: every integrator step, or every
+// integrator.output_dt, as `simulate --out` writes it.
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "binding_common.hpp"
+#include "gaitcycle/errors.hpp"
+#include "gaitcycle/simulation.hpp"
+#include "report.hpp"
+
+namespace gaitcycle::python {
+namespace {
+
+py::dict simulate_py(const PyProblem& pp, int steps, const std::optional<Eigen::VectorXd>& state) {
+  if (steps < 1)
+    throw InvalidInput("steps=" + std::to_string(steps) + ": must be an integer >= 1");
+  const Problem& problem = pp.problem;
+  const Eigen::VectorXd x0 = initial_state(problem, state);
+  const ModelInfo& info = problem.model->info();
+
+  // Columns (simulate_command.cpp's): every state name of every phase, the section's first;
+  // a phase without a coordinate leaves it NaN.
+  std::vector<std::string> columns;
+  auto column_of = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it != columns.end()) return static_cast<int>(it - columns.begin());
+    columns.push_back(name);
+    return static_cast<int>(columns.size()) - 1;
+  };
+  for (const auto& name : info.state_names) column_of(name);
+  std::vector<std::vector<int>> phase_columns;
+  for (int k = 0; k < info.phase_count(); ++k) {
+    phase_columns.emplace_back();
+    for (const auto& name : info.phase_names_of_state(k)) phase_columns.back().push_back(column_of(name));
+  }
+
+  std::vector<double> time, values;
+  std::vector<int> step_of, phase_of;
+  const std::size_t width = columns.size();
+  const TrajectoryRecorder recorder = [&](const TrajectorySample& s) {
+    time.push_back(s.time);
+    step_of.push_back(s.step);
+    phase_of.push_back(s.phase);
+    values.resize(values.size() + width, std::numeric_limits<double>::quiet_NaN());
+    double* row = values.data() + values.size() - width;
+    for (int i = 0; i < s.dim; ++i) row[phase_columns[s.phase][i]] = s.x[i];
+  };
+  WalkResult walk;
+  Json json;
+  {
+    py::gil_scoped_release release;
+    walk = simulate_walk(*problem.model, x0, problem.params, steps, problem.integrator, &recorder);
+    json = cli::walk_json(problem, x0, walk);
+  }
+  const auto n = static_cast<py::ssize_t>(time.size());
+  py::array_t<double> t(n), x({n, static_cast<py::ssize_t>(width)});
+  py::array_t<int> st(n), ph(n);
+  if (n) {
+    std::memcpy(t.mutable_data(), time.data(), sizeof(double) * n);
+    std::memcpy(x.mutable_data(), values.data(), sizeof(double) * values.size());
+    std::memcpy(st.mutable_data(), step_of.data(), sizeof(int) * n);
+    std::memcpy(ph.mutable_data(), phase_of.data(), sizeof(int) * n);
+  }
+  py::dict d;
+  d["json"] = to_python(json);
+  d["columns"] = columns;
+  d["time"] = t;
+  d["states"] = x;
+  d["step"] = st;
+  d["phase"] = ph;
+  return d;
+}
+
+}  // namespace
+
+void bind_walk(py::module_& m) {
+  m.def("simulate", &simulate_py, py::arg("problem"), py::arg("steps"), py::arg("state"),
+        "gaitcycle simulate (see gaitcycle.simulate).");
+}
+
+}  // namespace gaitcycle::python
