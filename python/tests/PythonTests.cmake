@@ -1,0 +1,40 @@
+# The Python tests (included from python/CMakeLists.txt with GAITCYCLE_BUILD_TESTS).
+#
+# One ctest per python/tests/test_*.py, each `python3 -m pytest FILE` with the package of
+# this build on PYTHONPATH and the CLI it is compared with in GAITCYCLE_CLI. Every file
+# must run tests: pytest's exit code 5 ("no tests collected", e.g. a file whose tests all
+# vanished or failed to be collected) is a failure like any non-zero exit, deliberately, so
+# that a suite that silently runs nothing never passes. Nothing is written into the source
+# tree (no .pytest_cache, no __pycache__).
+file(GLOB _gaitcycle_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+set(_gaitcycle_python_env
+  PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
+  PYTHONDONTWRITEBYTECODE=1
+  MPLBACKEND=Agg
+  GAITCYCLE_CLI=$<TARGET_FILE:gaitcycle_cli>
+  GAITCYCLE_PROBLEMS=${PROJECT_SOURCE_DIR}/problems
+  GAITCYCLE_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/test_output)
+foreach(test_file IN LISTS _gaitcycle_python_tests)
+  get_filename_component(test_name ${test_file} NAME_WE)
+  add_test(NAME python.${test_name}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(python.${test_name} PROPERTIES
+    LABELS python ENVIRONMENT "${_gaitcycle_python_env}" TIMEOUT 900)
+endforeach()
+
+# The example scripts draw their pictures (matplotlib, Agg) into the build tree.
+add_test(NAME python.examples
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/simplest_walker_figures.py
+          --problems ${PROJECT_SOURCE_DIR}/problems --out ${CMAKE_CURRENT_BINARY_DIR}/example_figures)
+set_tests_properties(python.examples PROPERTIES
+  LABELS python ENVIRONMENT "${_gaitcycle_python_env}" TIMEOUT 900)
+
+# The installed package: `cmake --install` of the python component into a temporary
+# prefix, then imported and used from there (another working directory, no build tree on
+# PYTHONPATH).
+if(GAITCYCLE_INSTALL)
+  add_test(NAME python.install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh
+            ${PROJECT_BINARY_DIR} ${Python_EXECUTABLE} ${GAITCYCLE_PYTHON_INSTALL_DIR} $<CONFIG>)
+  set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600)
+endif()

@@ -1,0 +1,187 @@
+"""Bad input raises the documented exceptions with the CLI's message; no gait is a status.
+
+InvalidInput is a ValueError. For problems, parameters and options the message is the
+CLI's word for word (the library writes both); for an argument the CLI's, with the flag
+written as the keyword ("--solver 'x'" -> "solver='x'"). Wrong types are TypeError.
+SolverError (a RuntimeError) only with raise_on_failure=True.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+import gaitcycle as gc
+from conftest import run_cli
+
+
+def cli_error(*args):
+    """The CLI's message for bad input: exit 2, "gaitcycle: error: MESSAGE"."""
+    run = run_cli(*args, check=False)
+    assert run.returncode == 2, run.stderr
+    prefix = "gaitcycle: error: "
+    assert run.error.startswith(prefix)
+    return run.error[len(prefix):]
+
+
+def test_invalid_input_is_a_value_error():
+    assert issubclass(gc.InvalidInput, ValueError)
+    assert issubclass(gc.SolverError, RuntimeError)
+    assert gc.InvalidInput.__module__ == "gaitcycle"
+
+
+def test_problem_file_errors_have_the_clis_message(tmp_path, simplest):
+    missing = str(tmp_path / "missing.json")
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.load_problem(missing)
+    assert str(e.value) == cli_error("find", missing)
+
+    cases = {
+        "malformed.json": "{\"model\": \"simplest\",",
+        "model.json": json.dumps({"model": "bipedal"}),
+        "key.json": json.dumps({"model": "simplest", "integrator": {"abs_tol": 1e-10, "atol": 1}}),
+        "range.json": json.dumps({"model": "simplest", "params": {"gamma": 2}}),
+        "guess.json": json.dumps({"model": "simplest", "guess": {"state": [0.2, 0.4]}}),
+        "type.json": json.dumps({"model": "simplest", "newton": {"max_iterations": "many"}}),
+    }
+    for name, text in cases.items():
+        path = tmp_path / name
+        path.write_text(text)
+        with pytest.raises(ValueError) as e:
+            gc.load_problem(str(path))
+        assert str(e.value) == cli_error("find", path), name
+
+
+def test_parameter_overrides_have_the_clis_message(simplest):
+    for name, value in [("gamma", 2.0), ("beta", 0.5), ("gamma", float("nan"))]:
+        with pytest.raises(gc.InvalidInput) as e:
+            gc.load_problem(simplest, **{name: value})
+        if value == value:  # the CLI's --set refuses a NaN itself, before the library
+            assert str(e.value) == cli_error("find", simplest, "--set", f"{name}={value!r}")
+    with pytest.raises(TypeError):
+        gc.load_problem(simplest, gamma="steep")
+    with pytest.raises(TypeError):
+        gc.load_problem(42)
+
+
+def test_dict_problems_are_checked_like_files():
+    with pytest.raises(gc.InvalidInput, match="<dict>"):
+        gc.load_problem({"model": "simplest", "params": {"gamma": 0.009}, "typo": 1})
+    with pytest.raises(gc.InvalidInput, match="'params.gamma' is not a finite number"):
+        gc.load_problem({"model": "simplest", "params": {"gamma": float("inf")}})
+    p = gc.load_problem({"model": "simplest", "guess": {"state": np.array([0.2, 0.4, -0.2, -0.015])}})
+    assert np.array_equal(p.guess_state, [0.2, 0.4, -0.2, -0.015])
+
+
+def flag_as_keyword(message, flag, keyword):
+    return message.replace(flag + " '", keyword + "='").replace(flag + " ", keyword + "=")
+
+
+@pytest.mark.parametrize("flags, kwargs", [
+    (["--solver", "bfgs"], {"solver": "bfgs"}),
+    (["--segments", "0"], {"segments": 0}),
+    (["--cycle-steps", "65"], {"cycle_steps": 65}),
+    (["--warm-start", "magic"], {"warm_start": "magic"}),
+])
+def test_argument_errors_have_the_clis_message(simplest, flags, kwargs):
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.find(simplest, **kwargs)
+    keyword = next(iter(kwargs))
+    assert str(e.value) == flag_as_keyword(cli_error("find", simplest, *flags), flags[0], keyword)
+
+
+def test_option_errors_have_the_clis_message(simplest, tmp_path):
+    with open(simplest) as f:
+        document = json.load(f)
+    document["ipopt"] = {"no_such_option": 1}
+    path = tmp_path / "ipopt.json"
+    path.write_text(json.dumps(document))
+    expected = cli_error("find", path)
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.find(str(path))
+    assert str(e.value) == expected
+    # The same option given for one call names the same field.
+    with pytest.raises(gc.InvalidInput, match="no_such_option"):
+        gc.find(simplest, ipopt={"no_such_option": 1})
+
+
+def test_state_errors(simplest):
+    with pytest.raises(gc.InvalidInput, match="state has 3 components; model 'simplest' has state size 4"):
+        gc.find(simplest, state=[0.2, 0.4, -0.2])
+    with pytest.raises(gc.InvalidInput, match=r"state component 2 \(theta_st_dot\) = nan: must be finite"):
+        gc.simulate(simplest, state=[0.2, 0.4, float("nan"), 0.0])
+    with pytest.raises(gc.InvalidInput, match="1-d"):
+        gc.simulate(simplest, state=np.zeros((2, 2)))
+    with pytest.raises(gc.InvalidInput, match="'guess.state' is missing and no state was given"):
+        gc.simulate({"model": "simplest"})
+
+
+def test_type_errors(simplest):
+    with pytest.raises(TypeError, match="segments must be an integer"):
+        gc.find(simplest, segments=2.5)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'tolerance'"):
+        gc.find(simplest, tolerance=1e-3)
+    with pytest.raises(TypeError, match="unknown section"):
+        gc.load_problem(simplest).with_options(params={"gamma": 0.01})
+    with pytest.raises(TypeError):
+        gc.find(simplest, solver=1)
+
+
+def test_combinations_the_cli_refuses(simplest):
+    with pytest.raises(gc.InvalidInput, match="polishes its candidates with ipopt"):
+        gc.find(simplest, solver="newton", warm_start="search")
+    with pytest.raises(gc.InvalidInput, match="period goes with a guess"):
+        gc.find(simplest, warm_start="ivp", period=3.9)
+    with pytest.raises(gc.InvalidInput, match=r"period=-1: must be a number > 0"):
+        gc.find(simplest, period=-1)
+    with pytest.raises(gc.InvalidInput, match="steps=0: must be an integer >= 1"):
+        gc.simulate(simplest, steps=0)
+    with pytest.raises(gc.InvalidInput, match="method='secant': accepted: arclength, natural"):
+        gc.continue_(simplest, "gamma", 0.009, 0.01, method="secant")
+    with pytest.raises(gc.InvalidInput, match=r"give param, start and stop"):
+        gc.continue_(simplest, "gamma")
+    with pytest.raises(gc.InvalidInput, match="'slope' is not a parameter|slope"):
+        gc.continue_(simplest, "slope", 0.009, 0.01)
+
+
+def test_basin_argument_errors(simplest):
+    good = ("theta_st_dot", -0.21, -0.19, 3)
+    with pytest.raises(gc.InvalidInput, match="phi is fixed by the section"):
+        gc.basin(simplest, [("phi", 0.3, 0.5, 3), good])
+    with pytest.raises(gc.InvalidInput, match="'psi' is not a state of model 'simplest'"):
+        gc.basin(simplest, [("psi", 0.3, 0.5, 3), good])
+    with pytest.raises(gc.InvalidInput, match="exactly two"):
+        gc.basin(simplest, [good])
+    with pytest.raises(gc.InvalidInput, match="already the first axis"):
+        gc.basin(simplest, [good, good])
+    with pytest.raises(gc.InvalidInput, match="is a grid axis"):
+        gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], fix={"theta_st_dot": -0.2})
+    with pytest.raises(gc.InvalidInput, match=r"tolerance=1e-14: walks cannot settle"):
+        gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], tolerance=1e-14)
+    with pytest.raises(gc.InvalidInput, match=r"threads=0: accepted: an integer in \[1, 1024\]"):
+        gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], threads=0)
+
+
+def test_no_gait_is_a_status_or_a_solver_error(simplest):
+    falls = [0.5, 1.0, 0.5, 0.0]  # the guess's own step falls
+    g = gc.find(simplest, solver="newton", state=falls)
+    assert not g.converged and g.status == "guess_failed"
+    assert g.fixed_point is None or g.fixed_point.shape == (4,)
+    assert g.period is None and g.multipliers is None
+    assert "no gait" in repr(g)
+    run = run_cli("find", simplest, "--solver", "newton", "--state", "0.5,1.0,0.5,0.0", check=False)
+    assert run.returncode == 1
+    assert run.error == "gaitcycle find: " + g.failure
+    assert g.to_dict()["failure"] == g.failure
+    with pytest.raises(gc.SolverError) as e:
+        gc.find(simplest, solver="newton", state=falls, raise_on_failure=True)
+    assert str(e.value) == g.failure and e.value.result.status == "guess_failed"
+    # Uphill there is no gait at all: the search says so.
+    uphill = gc.load_problem(simplest, gamma=-0.01)
+    s = gc.find_all(uphill)
+    assert len(s) == 0 and s.failure.startswith("no gait: ")
+    with pytest.raises(gc.SolverError):
+        gc.find_all(uphill, raise_on_failure=True)
+    b = gc.basin({"model": "simplest", "params": {"gamma": -0.01}},
+                 [("theta_st", 0.19, 0.21, 3), ("theta_st_dot", -0.21, -0.19, 3)])
+    assert not b.ok and b.failure.startswith("no gait: ") and b.outcome is None

@@ -1,0 +1,94 @@
+"""Several Python threads solving at once: the results equal the serial ones bit for bit,
+and the long calls release the GIL (other Python threads run meanwhile)."""
+
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+import gaitcycle as gc
+from conftest import without_timing
+
+SLOPES = [0.006, 0.007, 0.008, 0.009, 0.010, 0.011, 0.012, 0.013]
+
+
+def solve(problem, gamma, solver):
+    g = gc.find(problem.with_params(gamma=gamma), solver=solver)
+    assert g.converged, g
+    return g
+
+
+def same(a, b):
+    assert without_timing(a.to_dict()) == without_timing(b.to_dict())
+    assert np.array_equal(a.fixed_point, b.fixed_point)
+    assert np.array_equal(a.multipliers, b.multipliers)
+    assert np.array_equal(a.dP_dx, b.dP_dx)
+
+
+def test_threads_solving_at_once_equal_serial(simplest):
+    problem = gc.load_problem(simplest)
+    jobs = [(gamma, solver) for gamma in SLOPES for solver in ("newton", "ipopt")]
+    serial = [solve(problem, gamma, solver) for gamma, solver in jobs]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        parallel = list(pool.map(lambda job: solve(problem, *job), jobs))
+    for a, b in zip(serial, parallel):
+        same(a, b)
+
+
+def test_threads_mixing_every_solver_equal_serial(simplest):
+    problem = gc.load_problem(simplest)
+    calls = [
+        lambda: gc.find_all(problem),
+        lambda: gc.continue_(problem, "gamma", 0.009, 0.012),
+        lambda: gc.simulate(problem, steps=5),
+        lambda: gc.find(problem, warm_start="ivp"),
+    ]
+    serial = [call() for call in calls]
+    with ThreadPoolExecutor(max_workers=len(calls)) as pool:
+        parallel = list(pool.map(lambda call: call(), calls))
+    for a, b in zip(serial, parallel):
+        assert without_timing(a.to_dict()) == without_timing(b.to_dict())
+    assert np.array_equal(serial[2].states, parallel[2].states)
+
+
+def test_long_calls_release_the_gil(simplest):
+    """A ticking Python thread keeps ticking while a long call runs: with the GIL held for
+    the whole call it could not tick in between."""
+    problem = gc.load_problem(simplest)
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=ticker)
+    thread.start()
+    try:
+        for call in (lambda: gc.find_all(problem),
+                     lambda: gc.basin(problem, [("theta_st", 0.15, 0.25, 80),
+                                                ("theta_st_dot", -0.3, -0.1, 80)], threads=1),
+                     lambda: gc.continue_(problem, "gamma", 0.009, 0.016, max_step=5e-4)):
+            time.sleep(0.01)
+            begin = time.perf_counter()
+            call()
+            end = time.perf_counter()
+            inside = [t for t in ticks if begin < t < end]
+            # The ticker ran during the call: at least 3 ticks, and one in every tenth of a
+            # second of it (it ticks every millisecond when it gets the GIL).
+            assert end - begin > 0.05, end - begin
+            assert len(inside) >= max(3, int((end - begin) / 0.1)), (end - begin, len(inside))
+    finally:
+        stop.set()
+        thread.join()
+
+
+def test_basin_is_the_same_on_one_and_two_threads(simplest):
+    grid = [("theta_st", 0.17, 0.23, 15), ("theta_st_dot", -0.23, -0.17, 12)]
+    one = gc.basin(simplest, grid, threads=1)
+    two = gc.basin(simplest, grid, threads=2)
+    assert np.array_equal(one.outcome, two.outcome)
+    assert np.array_equal(one.steps, two.steps)
+    assert np.array_equal(one.distance, two.distance, equal_nan=True)
