@@ -113,6 +113,21 @@ def test_walk_shapes_and_dtypes(problem, gait):
     json.dumps(w.to_dict(trajectory=True), allow_nan=False)
 
 
+@pytest.mark.parametrize("name", ["simplest.json", "compass_goswami.json",
+                                  "table1_curved_long.json", "table1_flat_long.json"])
+def test_every_builtin_walker_works(problems, name):
+    p = gc.load_problem(problems / name)
+    g = gc.find(p)
+    assert g.converged and g.stable and g.fixed_point.shape == (4,)
+    w = gc.simulate(p, steps=2, state=g.fixed_point)
+    assert w.completed and np.allclose(w.final_state, g.fixed_point, atol=1e-8)
+    phases = len(gc.models()[p.model]["phase_names"])
+    assert sorted(set(w.phase.tolist())) == list(range(phases))
+    assert len(w.events) == 2 * phases
+    c = gc.continue_(p, "gamma", p.params["gamma"], p.params["gamma"] * 1.05)
+    assert c.ok and c.branches[0].parameter[-1] == p.params["gamma"] * 1.05
+
+
 def test_a_fall_is_a_result(problem):
     w = gc.simulate(problem, state=[0.3, 0.6, -0.1, 0.0])
     assert w.fell and not w.completed and w.status.startswith("fell")

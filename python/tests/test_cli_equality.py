@@ -160,6 +160,14 @@ def test_continue_equals_continue_json(simplest):
     assert c.bifurcations[0].parameter == expected["bifurcations"][0]["parameter"]
 
 
+def test_a_continuation_dumped_to_json_is_what_gaitcycle_plot_draws(simplest, tmp_path):
+    c = gc.continue_(simplest, "gamma", 0.009, 0.012)
+    path = tmp_path / "branch.json"
+    path.write_text(json.dumps(c.to_dict(), allow_nan=False))
+    run_cli("plot", "branch", path, "--out", tmp_path / "branch.png")
+    assert (tmp_path / "branch.png").stat().st_size > 1000
+
+
 def test_continue_a_cascade_from_the_file_section(problems):
     path = str(problems / "simplest_cascade.json")
     cli = run_cli("continue", path, "--to", "0.0178", "--json").json
