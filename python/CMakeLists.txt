@@ -90,7 +90,7 @@ pybind11_add_module(gaitcycle_python MODULE
   src/walk_binding.cpp
   src/branch_binding.cpp
   src/basin_binding.cpp
-  src/json_to_python.cpp
+  src/binding_common.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/solvers.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/find_cycle.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/default_gait.cpp

@@ -125,6 +125,7 @@ class Gait(_Result):
         feasibility (Feasibility or None): None for a model without a body description.
         solver (str): "ipopt" or "newton"; solver_info (dict): the JSON's `solver` object
             (iterations, seconds, and for ipopt ipopt_status, constraint_violation, segments).
+            For find_all's gaits None and {} (the Search has the figures).
         iterations (int), seconds (float): the solver's.
         warm_start (dict or None): how the guess was made (JSON's `warm_start`).
         note (str or None): when the answer is far from the guess or took another route.
@@ -154,7 +155,7 @@ class Gait(_Result):
         self.cycle_steps = j.get("cycle_steps", cycle_steps)
         self.note = j.get("note")
         self.warm_start = j.get("warm_start")
-        self.solver_info = j.get("solver", {"name": "ipopt", "status": status})
+        self.solver_info = j.get("solver", {})  # none for find_all's gaits
         self.solver = self.solver_info.get("name")
         if not converged:
             last = j.get("last_iterate")
@@ -491,10 +492,17 @@ class Continuation(_Result):
     def bifurcations(self):
         return [b for branch in self.branches for b in branch.bifurcations]
 
-    status = property(lambda self: self.branches[0].status)
-    message = property(lambda self: self.branches[0].message)
+    @property
+    def status(self):
+        return self.branches[0].status if self.branches else "start_failed"
+
+    @property
+    def message(self):
+        return self.branches[0].message if self.branches else self.failure
 
     def __repr__(self):
+        if not self.ok:
+            return f"<Continuation {self.model} in {self.param}: {self.failure}>"
         lines = [f"<Continuation {self.model} in {self.param}: {len(self.branches)} branch(es)"]
         lines += ["  " + repr(b) for b in self.branches]
         return "\n".join(lines) + ">"

@@ -259,14 +259,11 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
   d["ok"] = true;
   d["failure"] = "";
   d["json"] = to_python(summary_json(problem, spec, threads, *gait, stability, run));
-  d["warm_start"] = warm_start;
   d["outcome"] = outcome;
   d["steps"] = walked;
   d["distance"] = distance;
   d["values"] = py::make_tuple(first, second);
   d["outcome_names"] = py::tuple(outcome_names);
-  d["gait_residual"] = gait->residual;
-  d["multipliers"] = stability.section_multipliers;
   return d;
 }
 

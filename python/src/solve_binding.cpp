@@ -273,7 +273,6 @@ py::dict find_py(const PyProblem& pp, const std::string& solver,
   d["cycle_steps"] = out.cycle_steps;
   d["json"] = to_python(out.ok ? out.json : failure_json(pp.problem, out));
   d["jacobian"] = out.gait ? to_numpy(out.gait->dP_dx) : py::none();
-  d["section_basis"] = out.gait ? to_numpy(out.gait->section_basis) : py::none();
   return d;
 }
 

@@ -185,3 +185,16 @@ def test_no_gait_is_a_status_or_a_solver_error(simplest):
     b = gc.basin({"model": "simplest", "params": {"gamma": -0.01}},
                  [("theta_st", 0.19, 0.21, 3), ("theta_st_dot", -0.21, -0.19, 3)])
     assert not b.ok and b.failure.startswith("no gait: ") and b.outcome is None
+
+
+def test_a_continuation_without_a_start_is_a_status(tmp_path):
+    path = tmp_path / "uphill.json"
+    path.write_text(json.dumps({"model": "simplest", "params": {"gamma": -0.01}}))
+    c = gc.continue_(str(path), "gamma", -0.01, -0.02)
+    assert not c.ok and c.status == "start_failed" and c.branches == []
+    run = run_cli("continue", path, "--param", "gamma", "--from", "-0.01", "--to", "-0.02",
+                  check=False)
+    assert run.returncode == 1 and run.error == "gaitcycle continue: " + c.failure
+    assert c.message == c.failure and c.failure in repr(c)
+    with pytest.raises(gc.SolverError, match="no gait: "):
+        gc.continue_(str(path), "gamma", -0.01, -0.02, raise_on_failure=True)

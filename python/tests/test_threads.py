@@ -1,6 +1,10 @@
 """Several Python threads solving at once: the results equal the serial ones bit for bit,
 and the long calls release the GIL (other Python threads run meanwhile)."""
 
+import os
+import signal
+import subprocess
+import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -92,3 +96,29 @@ def test_basin_is_the_same_on_one_and_two_threads(simplest):
     assert np.array_equal(one.outcome, two.outcome)
     assert np.array_equal(one.steps, two.steps)
     assert np.array_equal(one.distance, two.distance, equal_nan=True)
+
+
+def test_ctrl_c_stops_a_basin(simplest):
+    """SIGINT during a basin stops its workers and raises KeyboardInterrupt at once."""
+    script = f"""
+import sys, time, gaitcycle as gc
+p = gc.load_problem({simplest!r})
+gc.find(p)  # the gait first, so that the grid is what is running when the signal comes
+print("start", flush=True)
+begin = time.perf_counter()
+try:
+    gc.basin(p, [("theta_st", 0.15, 0.25, 2000), ("theta_st_dot", -0.3, -0.1, 2000)])
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted %.3f" % (time.perf_counter() - begin), flush=True)
+"""
+    process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
+                               env=os.environ.copy())
+    assert process.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    process.send_signal(signal.SIGINT)
+    out, _ = process.communicate(timeout=60)
+    assert process.returncode == 0
+    word, seconds = out.split()
+    # A 2000 x 2000 grid takes minutes; stopped within a second or two of the signal.
+    assert word == "interrupted" and float(seconds) < 10, out
