@@ -68,7 +68,7 @@ class Problem:
     with_params() and with_options() make new problems.
 
     Attributes:
-        model (str): the model's name ("simplest", "compass", "curved", "flat").
+        model (str): the model's name (gaitcycle.models() lists them: "simplest", "kneed", ...).
         model_info (dict): its states, phases and parameters with their ranges.
         description (str), source (str: the file as given, or "<dict>").
         params (dict): the run's parameters (defaults, the file's, then overrides).

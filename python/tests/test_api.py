@@ -54,7 +54,7 @@ def test_problems_and_results_pickle(problem, gait):
 
 def test_models_lists_the_builtin_walkers():
     models = gc.models()
-    assert set(models) == {"simplest", "compass", "curved", "flat"}
+    assert set(models) == {"simplest", "compass", "curved", "flat", "kneed"}
     assert models["flat"]["phase_names"] == ["heel", "toe"]
     gamma = models["simplest"]["params"][0]
     assert gamma["name"] == "gamma" and gamma["default"] == 0.009
@@ -114,7 +114,8 @@ def test_walk_shapes_and_dtypes(problem, gait):
 
 
 @pytest.mark.parametrize("name", ["simplest.json", "compass_goswami.json",
-                                  "table1_curved_long.json", "table1_flat_long.json"])
+                                  "table1_curved_long.json", "table1_flat_long.json",
+                                  "kneed_hsu_chen.json"])
 def test_every_builtin_walker_works(problems, name):
     p = gc.load_problem(problems / name)
     g = gc.find(p)

@@ -45,7 +45,7 @@ def test_find_from_the_problems_guess(simplest, solver):
 
 
 @pytest.mark.parametrize("name", ["compass_goswami.json", "table1_curved_long.json",
-                                  "table1_flat_long.json"])
+                                  "table1_flat_long.json", "kneed_hsu_chen.json"])
 def test_find_on_other_walkers(problems, name):
     path = str(problems / name)
     cli = run_cli("find", path, "--json").json
@@ -120,6 +120,21 @@ def test_simulate_equals_simulate_json_and_its_trajectory(simplest, tmp_path):
     assert np.array_equal(walk.phase, rows[:, 2].astype(np.int32))
     assert np.array_equal(walk.states, rows[:, 3:])
     assert [e.time for e in walk.events] == [e["time"] for e in cli["events"]]
+
+
+def test_simulate_a_walker_whose_phases_have_their_own_coordinates(problems, tmp_path):
+    # The kneed walker: 6 coordinates while the knee is free, 4 once it is locked; a phase
+    # without a column leaves it NaN (null in the CLI's file).
+    path = problems / "kneed_hsu_chen.json"
+    out = tmp_path / "kneed.json"
+    cli = run_cli("simulate", path, "--steps", "2", "--json", "--out", out).json
+    with open(out) as f:
+        written = json.load(f)
+    walk = gc.simulate(path, steps=2)
+    assert walk.to_dict() == cli
+    assert walk.to_dict(trajectory=True) == written
+    assert list(walk.state_names) == written["trajectory"]["columns"][3:]
+    assert len(walk.state_names) > 4 and np.isnan(walk.states).any()
 
 
 def test_simulate_a_fall_and_output_dt(simplest, tmp_path):
