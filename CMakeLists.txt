@@ -17,6 +17,7 @@ option(GAITCYCLE_BUILD_TESTS "Build the GoogleTest suite (needs GTest and the CL
 option(GAITCYCLE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_BUILD_EXAMPLES "Build the examples in-tree" ${GAITCYCLE_IS_TOP_LEVEL})
 option(GAITCYCLE_INSTALL "Generate gaitcycle's install rules" ${GAITCYCLE_IS_TOP_LEVEL})
+option(GAITCYCLE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz)" OFF)
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -52,6 +53,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # private
 # Core library: model-agnostic (hybrid model interface, simulation, step map, solvers).
 add_library(gaitcycle
   src/format.cpp
+  src/echo.cpp
+  src/schema.cpp
   src/option_checks.cpp
   src/parameters.cpp
   src/model_registry.cpp
@@ -60,6 +63,7 @@ add_library(gaitcycle
   src/stability.cpp
   src/newton.cpp
   src/problem.cpp
+  src/continuation_steps.cpp
   src/multiple_shooting_problem.cpp
   src/shooting_solver.cpp
   src/gait_search.cpp
@@ -110,6 +114,8 @@ if(GAITCYCLE_BUILD_CLI)
   add_executable(gaitcycle_cli
     src/cli/main.cpp
     src/cli/cli_common.cpp
+    src/cli/interrupt.cpp
+    src/cli/output_file.cpp
     src/cli/report.cpp
     src/cli/find_command.cpp
     src/cli/find_cycle.cpp
@@ -142,6 +148,9 @@ endif()
 if(GAITCYCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GAITCYCLE_FUZZ OR GAITCYCLE_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(GAITCYCLE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -30,6 +30,9 @@ std::vector<CascadeBranch> continue_cascade(std::shared_ptr<const HybridModel> b
   for (std::size_t b = 0; b < branches.size(); ++b) {
     const int k = branches[b].cycle_steps;
     if (2 * k > max_cycle_steps) continue;
+    // An interrupted run starts no further branch: what is finished is kept.
+    if (branches[b].result.status == ContinuationStatus::kInterrupted) break;
+    if (options.should_stop && options.should_stop()) break;
     // Copied: starting the doubled branch appends to `branches`.
     const std::vector<Bifurcation> bifurcations = branches[b].result.bifurcations;
     for (const Bifurcation& bif : bifurcations) {

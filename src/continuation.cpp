@@ -14,7 +14,7 @@
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
 #include "gaitcycle/stability.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -190,26 +190,34 @@ const char* to_string(ContinuationStatus status) {
     case ContinuationStatus::kStepTooSmall: return "step_too_small";
     case ContinuationStatus::kMaxPoints: return "max_points";
     case ContinuationStatus::kStartFailed: return "start_failed";
+    case ContinuationStatus::kInterrupted: return "interrupted";
+    case ContinuationStatus::kTimeLimit: return "time_limit";
   }
   return "unknown";
 }
 
 void ContinuationOptions::validate() const {
-  constexpr const char* kGroup = "continuation";
-  if (!(std::isfinite(from) && std::isfinite(to) && from != to))
-    throw InvalidInput("continuation --from " + format_number(from) + " --to " + format_number(to) +
-                       ": must be finite and different");
-  require_positive(kGroup, "step", step);
-  require_positive(kGroup, "min_step", min_step);
-  require_positive(kGroup, "max_step", max_step);
-  if (!(min_step <= step && step <= max_step))
-    throw InvalidInput("continuation steps: need min_step <= step <= max_step (got " +
-                       format_number(min_step) + ", " + format_number(step) + ", " +
-                       format_number(max_step) + ")");
-  require_integer_in(kGroup, "max_points", max_points, 2, 1000000);
-  require_integer_in(kGroup, "corrector_iterations", corrector_iterations, 1, 100);
-  require_positive(kGroup, "tolerance", tolerance);
-  require_integer_in(kGroup, "cycle_steps", cycle_steps, 1, 64);
+  using schema::check;
+  check("continuation.from", from, schema::RealRule{});
+  check("continuation.to", to, schema::RealRule{});
+  if (from == to)
+    schema::reject("continuation.to", format_number(to),
+                   "different from continuation.from (" + format_number(from) + ")");
+  check("continuation.step", step, limits::kContinuationStep);
+  check("continuation.min_step", min_step, limits::kContinuationStep);
+  check("continuation.max_step", max_step, limits::kContinuationStep);
+  if (min_step > step)
+    schema::reject("continuation.min_step", format_number(min_step),
+                   "<= continuation.step (" + format_number(step) + ")");
+  if (step > max_step)
+    schema::reject("continuation.step", format_number(step),
+                   "<= continuation.max_step (" + format_number(max_step) + ")");
+  check("continuation.max_points", std::int64_t{max_points}, limits::kMaxPoints);
+  check("continuation.corrector_iterations", std::int64_t{corrector_iterations},
+        limits::kCorrectorIterations);
+  check("continuation.tolerance", tolerance, limits::kContinuationTolerance);
+  check("continuation.cycle_steps", std::int64_t{cycle_steps}, limits::kCycleSteps);
+  check("continuation.max_seconds", max_seconds, limits::kMaxSeconds);
 }
 
 BranchPoint make_branch_point(const HybridModel& model, const Eigen::VectorXd& x,
@@ -269,6 +277,7 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
       return branch.correct(ys, &ta, options.corrector_iterations + 4, options.tolerance, nullptr);
     };
     auto tau = [&](double s) {
+      if (options.should_stop && options.should_stop()) throw std::runtime_error("stopped");
       Eigen::VectorXd ys;
       if (!point_at(s, ys)) throw std::runtime_error("corrector failed while locating");
       return test_functions(branch.point(ys).multipliers)[kind];
@@ -289,7 +298,18 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
 
   double h = options.step;
   Eigen::VectorXd y_prev = y;
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
+  };
   while (static_cast<int>(result.points.size()) < options.max_points) {
+    if (options.should_stop && options.should_stop())
+      return done(ContinuationStatus::kInterrupted,
+                  "interrupted at " + options.parameter + " = " + format_number(y[n]));
+    if (elapsed() > options.max_seconds)
+      return done(ContinuationStatus::kTimeLimit,
+                  "stopped at the time limit (continuation.max_seconds = " +
+                      format_number(options.max_seconds) + ") at " + options.parameter + " = " +
+                      format_number(y[n]));
     // Predictor and corrector.
     Eigen::VectorXd y_new;
     int iterations = 0;
@@ -366,7 +386,8 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
     else if (iterations >= 5)
       h = std::max(options.min_step, 0.6 * h);
   }
-  return done(ContinuationStatus::kMaxPoints, "stopped at max_points");
+  return done(ContinuationStatus::kMaxPoints,
+              "stopped at continuation.max_points = " + std::to_string(options.max_points));
 }
 
 int minimal_period(const HybridModel& base, const Eigen::VectorXd& x, const Eigen::VectorXd& p,

@@ -6,6 +6,7 @@
 #include <boost/random/sobol.hpp>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
@@ -13,7 +14,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/newton.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -146,21 +147,26 @@ SearchAlgorithm parse_search_algorithm(const std::string& name) {
 }
 
 void SearchOptions::validate(int state_dim) const {
-  constexpr const char* kGroup = "search";
   if (lower.size() != upper.size() ||
       (!lower.empty() && static_cast<int>(lower.size()) != state_dim))
-    throw InvalidInput("search option 'lower'/'upper': both must have " +
-                       std::to_string(state_dim) + " entries (or both be empty)");
-  for (std::size_t i = 0; i < lower.size(); ++i)
-    if (!(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i]))
-      throw InvalidInput("search option 'lower'/'upper' entry " + std::to_string(i) + " = [" +
-                         format_number(lower[i]) + ", " + format_number(upper[i]) +
-                         "]: must be finite with lower < upper");
-  require_integer_in(kGroup, "starts", starts, 1, 100000);
-  require_integer_in(kGroup, "local_evaluations", local_evaluations, 1, 1000000);
-  require_integer_in(kGroup, "global_evaluations", global_evaluations, 1, 10000000);
-  require_positive(kGroup, "candidate_defect", candidate_defect);
-  require_positive(kGroup, "duplicate_tolerance", duplicate_tolerance);
+    schema::reject("search.lower", std::to_string(lower.size()) + " numbers",
+                   std::to_string(state_dim) + " numbers, as many as search.upper (" +
+                       std::to_string(upper.size()) + "), or both empty");
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    schema::check("search.lower" + at, lower[i], schema::RealRule{});
+    schema::check("search.upper" + at, upper[i], schema::RealRule{});
+    if (!(lower[i] < upper[i]))
+      schema::reject("search.lower" + at, format_number(lower[i]),
+                     "< search.upper" + at + " (" + format_number(upper[i]) + ")");
+  }
+  using schema::check;
+  check("search.starts", std::int64_t{starts}, limits::kSearchStarts);
+  check("search.local_evaluations", std::int64_t{local_evaluations}, limits::kLocalEvaluations);
+  check("search.global_evaluations", std::int64_t{global_evaluations}, limits::kGlobalEvaluations);
+  check("search.candidate_defect", candidate_defect, limits::kCandidateDefect);
+  check("search.duplicate_tolerance", duplicate_tolerance, limits::kDuplicateTolerance);
+  check("search.max_seconds", max_seconds, limits::kMaxSeconds);
 }
 
 SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
@@ -184,6 +190,15 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
   const auto start = std::chrono::steady_clock::now();
   SearchResult result;
   Defect defect(model, space, p, integrator);
+  // Whether to stop before the next unit of work (a start, a global evaluation, a polish).
+  auto must_stop = [&] {
+    if (!result.interrupted && options.should_stop && options.should_stop()) result.interrupted = true;
+    if (!result.interrupted && !result.time_limit_reached &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            options.max_seconds)
+      result.time_limit_reached = true;
+    return result.interrupted || result.time_limit_reached;
+  };
   {
     // A region without states (the walkers' at a level or uphill slope, where the slope
     // supplies no energy) holds no gait: say so instead of searching nothing.
@@ -231,7 +246,7 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       NewtonOptions quick;  // from inside a gait's Newton basin, a few steps converge
       quick.max_iterations = 12;
       quick.max_halvings = 6;
-      for (int s = 0; s < options.starts; ++s) {
+      for (int s = 0; s < options.starts && !must_stop(); ++s) {
         std::vector<double> u(d);
         for (int i = 0; i < d; ++i) u[i] = static_cast<double>(sobol()) * scale;
         // Newton straight from the start first: unstable gaits have small, steep basins
@@ -272,9 +287,11 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       struct Recorder {
         Defect* defect;
         std::vector<std::pair<std::vector<double>, double>> points;
-      } recorder{&defect, {}};
+        std::function<bool()> must_stop;
+      } recorder{&defect, {}, must_stop};
       auto recording = [](unsigned m, const double* z, double*, void* data) {
         auto* r = static_cast<Recorder*>(data);
+        if (r->must_stop()) throw nlopt::forced_stop();  // NLopt's C++ wrapper stops cleanly
         const double v = (*r->defect)(z);
         if (v < 1e-6) {  // keep one point per cluster: nearby points polish to the same gait
           bool near = false;
@@ -338,6 +355,9 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
                    [](const auto& o) { return o.first == "max_iter"; }))
     shooting.ipopt.emplace_back("max_iter", kPolishIterations);
   for (const auto& [value, x0] : minima) {
+    // Once stopped, only the starts Newton already converged from are kept (sorted first,
+    // defect 0): confirming one is a single Newton iteration, any other polish a solve.
+    if (value > 0.0 && must_stop()) break;
     if (known(x0, 1e-5)) {
       ++result.duplicates;
       continue;
@@ -387,7 +407,13 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
                             std::to_string(result.polished) + " polished (" +
                             std::to_string(result.polish_failures) + " failed), " +
                             std::to_string(result.duplicates) + " duplicates";
-  result.message = (result.gaits.empty() ? std::string("no period-one gait found: ")
+  const std::string stopped =
+      result.interrupted ? "interrupted: "
+      : result.time_limit_reached
+          ? "stopped at the time limit (search.max_seconds = " + format_number(options.max_seconds) + "): "
+          : "";
+  result.message = stopped +
+                   (result.gaits.empty() ? std::string("no period-one gait found: ")
                                          : std::to_string(result.gaits.size()) +
                                                " period-one gait(s) found: ") +
                    stats;

@@ -5,7 +5,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/warm_start.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -41,8 +41,8 @@ class WarmStartEvents final : public HybridModel {
 }  // namespace
 
 void IvpOptions::validate() const {
-  require_integer_in("ivp", "events", events, 1, 100000);
-  require_positive("ivp", "period", period);
+  schema::check("ivp.events", std::int64_t{events}, limits::kIvpEvents);
+  schema::check("ivp.period", period, limits::kIvpPeriod);
 }
 
 IvpWarmStart ivp_warm_start(const HybridModel& model, const Eigen::VectorXd& p,

@@ -1,5 +1,6 @@
 #include "gaitcycle/model_registry.hpp"
 
+#include "echo.hpp"
 #include "gaitcycle/errors.hpp"
 
 namespace gaitcycle {
@@ -13,7 +14,7 @@ std::shared_ptr<const HybridModel> ModelRegistry::create(const std::string& name
   if (it != factories_.end()) return it->second();
   std::string known;
   for (const auto& entry : factories_) known += (known.empty() ? "" : ", ") + entry.first;
-  throw InvalidInput("unknown model '" + name + "' (accepted: " + known + ")");
+  throw InvalidInput("unknown model " + echo_text(name) + " (accepted: " + known + ")");
 }
 
 std::vector<std::string> ModelRegistry::names() const {

@@ -6,14 +6,14 @@
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 
 void NewtonOptions::validate() const {
-  require_integer_in("newton", "max_iterations", max_iterations, 1, 100000);
-  require_positive("newton", "tolerance", tolerance);
-  require_integer_in("newton", "max_halvings", max_halvings, 0, 60);
+  schema::check("newton.max_iterations", std::int64_t{max_iterations}, limits::kNewtonIterations);
+  schema::check("newton.tolerance", tolerance, limits::kNewtonTolerance);
+  schema::check("newton.max_halvings", std::int64_t{max_halvings}, limits::kNewtonHalvings);
 }
 
 const char* to_string(SolveStatus status) {
@@ -46,7 +46,7 @@ FixedPointResult find_fixed_point_newton(const HybridModel& model, const Eigen::
   Eigen::VectorXd x = guess;
   StepResult step = simulate_step(model, x, p, integrator, Sensitivity::kState);
   if (!step.completed())
-    return done(SolveStatus::kGuessFailed, "the guess does not complete a step: " + step.message);
+    return done(SolveStatus::kGuessFailed, "the guess falls (its step does not complete): " + step.message);
   Eigen::VectorXd F = step.x_end - x;
   auto accept = [&](const Eigen::VectorXd& xi, const StepResult& si) {
     out.x = xi;

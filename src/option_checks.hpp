@@ -1,6 +1,6 @@
 #pragma once
-// Range checks for solver options: each throws InvalidInput naming the option group, the
-// field, the value and what is accepted.
+// Range checks for solver options by group and field, for code that has no rule in
+// limits.hpp: each throws InvalidInput "GROUP.FIELD = VALUE: must be ..." like the schema.
 
 #include <string>
 

@@ -3,8 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "gaitcycle/errors.hpp"
+#include "echo.hpp"
 #include "format.hpp"
+#include "gaitcycle/errors.hpp"
 
 namespace gaitcycle {
 
@@ -30,15 +31,19 @@ int parameter_index(const std::vector<ParameterSpec>& specs, const std::string& 
     if (specs[i].name == name) return static_cast<int>(i);
   std::string known;
   for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
-  throw InvalidInput("unknown parameter '" + name + "' for model '" + model_name +
-                     "' (accepted: " + known + ")");
+  throw InvalidInput("unknown parameter " + echo_text(name) + " for model " + model_name +
+                     " (accepted: " + known + ")");
+}
+
+void validate_parameter(const ParameterSpec& spec, double value, const std::string& model_name,
+                        const std::string& field) {
+  if (spec.accepts(value)) return;
+  throw InvalidInput(field + " = " + format_number(value) + ": must be a number in " +
+                     spec.range_text() + " (" + model_name + ": " + spec.description + ")");
 }
 
 void validate_parameter(const ParameterSpec& spec, double value, const std::string& model_name) {
-  if (spec.accepts(value)) return;
-  throw InvalidInput("parameter '" + spec.name + "' of model '" + model_name +
-                     "' = " + format_number(value) + " is out of range: accepted " +
-                     spec.range_text() + " (" + spec.description + ")");
+  validate_parameter(spec, value, model_name, spec.name);
 }
 
 Eigen::VectorXd make_parameter_vector(const std::vector<ParameterSpec>& specs,

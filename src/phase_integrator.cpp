@@ -168,7 +168,15 @@ PhaseRun integrate_phase(const HybridModel& model, const Eigen::VectorXd& x0,
     return guard.value(zs.data());
   };
 
-  while (true) {
+  for (int steps = 0;; ++steps) {
+    // Bounded work: stiff dynamics (a leg mass next to the hip) or tolerances at the edge
+    // of double arithmetic would otherwise crawl on for hours.
+    if (steps == options.max_steps)
+      return finish(StepStatus::kIntegrationFailed, dense.current_time(), dense.current_state(),
+                    "integrator took max_steps = " + std::to_string(options.max_steps) +
+                        " steps " + at_time(phase, dense.current_time()) +
+                        " without ending the phase (integrator.max_steps; the dynamics are "
+                        "this stiff, or the tolerances this fine)");
     try {
       dense.do_step(std::ref(system));
     } catch (const std::exception& e) {
@@ -179,6 +187,10 @@ PhaseRun integrate_phase(const HybridModel& model, const Eigen::VectorXd& x0,
     const double t0 = dense.previous_time();
     const double t1 = dense.current_time();
     const Buffer& z1 = dense.current_state();
+    if (!(t1 > t0))  // the step size fell below the time's own rounding
+      return finish(StepStatus::kIntegrationFailed, t1, z1,
+                    "integrator step size underflow " + at_time(phase, t1) +
+                        " (the error tolerance cannot be met in double arithmetic here)");
     if (!all_finite(z1))
       return finish(StepStatus::kNonFinite, t1, z1,
                     "state became non-finite " + at_time(phase, t1));

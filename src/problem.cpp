@@ -1,309 +1,316 @@
 #include "gaitcycle/problem.hpp"
 
-#include <cmath>
-#include <fstream>
-#include <initializer_list>
-#include <limits>
-#include <nlohmann/json.hpp>
-#include <sstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "continuation_steps.hpp"
+#include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "limits.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle {
 namespace {
 
 using nlohmann::json;
+using schema::JsonObject;
+using schema::RealRule;
 
-// Reads fields of one JSON object, naming each as "source: path.field" in errors.
-class Fields {
- public:
-  Fields(const json& object, std::string path, const std::string& source)
-      : object_(object), path_(std::move(path)), source_(source) {
-    if (!object_.is_object()) fail(path_, "must be a JSON object");
-  }
+// Problem files are a few kB (the shipped ones under 2 kB); this bounds the memory and
+// time a mistaken path (a log, a data set) can cost before it is rejected.
+constexpr off_t kMaxProblemFileBytes = 16 << 20;
 
-  /// Rejects keys outside `known` (catches typos such as "tolerence").
-  void only(std::initializer_list<const char*> known) const {
-    for (const auto& item : object_.items()) {
-      bool ok = false;
-      std::string list;
-      for (const char* k : known) {
-        ok = ok || item.key() == k;
-        list += (list.empty() ? "" : ", ") + std::string(k);
-      }
-      if (!ok) fail(name(item.key()), "is not a known field (accepted: " + list + ")");
-    }
-  }
+// The state's names, for "must be an array of 4 numbers (theta_st, phi, ...)".
+std::string state_names(const ModelInfo& info) {
+  std::string names;
+  for (const std::string& s : info.state_names) names += (names.empty() ? "" : ", ") + s;
+  return names;
+}
 
-  bool has(const char* key) const { return object_.contains(key); }
+Eigen::VectorXd state_vector(const JsonObject& f, const char* key, const ModelInfo& info) {
+  const std::vector<double> v = f.numbers(key, info.state_dim(), RealRule{}, state_names(info));
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
-  double number(const char* key, double fallback) const {
-    if (!has(key)) return fallback;
-    return finite(object_.at(key), name(key));
-  }
-  int integer(const char* key, int fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = object_.at(key);
-    if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
-        v.get<long long>() > std::numeric_limits<int>::max())
-      fail(name(key), "= " + v.dump() + ": must be an integer");
-    return static_cast<int>(v.get<long long>());
-  }
-  bool boolean(const char* key, bool fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = object_.at(key);
-    if (!v.is_boolean()) fail(name(key), "= " + v.dump() + ": must be true or false");
-    return v.get<bool>();
-  }
-  std::string text(const char* key) const {
-    const json& v = object_.at(key);
-    if (!v.is_string()) fail(name(key), "= " + v.dump() + ": must be a string");
-    return v.get<std::string>();
-  }
-  Fields child(const char* key) const { return Fields(object_.at(key), name(key), source_); }
-  const json& raw(const char* key) const { return object_.at(key); }
+int read_int(const JsonObject& f, const char* key, const schema::IntRule& rule, int fallback) {
+  return f.has(key) ? static_cast<int>(f.integer(key, rule)) : fallback;
+}
 
-  double finite(const json& v, const std::string& field) const {
-    if (!v.is_number()) fail(field, "= " + v.dump() + ": must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(field, "= " + v.dump() + ": must be finite");
-    return d;
-  }
-  std::string name(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InvalidInput(source_ + ": '" + field + "' " + what);
-  }
-  const json& object() const { return object_; }
+double read_number(const JsonObject& f, const char* key, const RealRule& rule, double fallback) {
+  return f.has(key) ? f.number(key, rule) : fallback;
+}
 
- private:
-  const json& object_;
-  std::string path_;
-  const std::string& source_;
-};
+void read_model(const JsonObject& top, const ModelRegistry& registry, Problem& problem) {
+  if (!top.has("model"))
+    throw InvalidInput("model: missing (accepted: one of " + schema::choice_list(registry.names()) + ")");
+  problem.model = registry.create(top.choice("model", registry.names()));
+}
 
-// Re-throws an option struct's own validation error with the file name in front.
-template <class Options>
-void validate_in_file(const Options& options, const std::string& source) {
-  try {
-    options.validate();
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(source + ": " + e.what());
+void read_params(const JsonObject& top, Problem& problem) {
+  const ModelInfo& info = problem.model->info();
+  problem.file_params = Eigen::VectorXd(info.parameter_count());
+  for (int i = 0; i < info.parameter_count(); ++i) problem.file_params[i] = info.parameters[i].default_value;
+  if (!top.has("params")) return;
+  const JsonObject params = top.child("params");
+  std::string names;
+  for (const auto& spec : info.parameters) names += (names.empty() ? "" : ", ") + spec.name;
+  for (const auto& item : params.object().items()) {
+    const std::string field = "params." + schema::key_name(item.key());
+    int index = -1;
+    for (int i = 0; i < info.parameter_count(); ++i)
+      if (info.parameters[i].name == item.key()) index = i;
+    if (index < 0)
+      schema::reject(field, echo_json(item.value()),
+                     "a parameter of model " + info.name + " (accepted: " + names + ")");
+    const double value = JsonObject::number_value(item.value(), field, RealRule{});
+    validate_parameter(info.parameters[index], value, info.name, field);
+    problem.file_params[index] = value;
   }
 }
 
-// An array of exactly n finite numbers.
-Eigen::VectorXd state_array(const Fields& fields, const char* key, int n) {
-  const json& state = fields.raw(key);
-  if (!state.is_array() || static_cast<int>(state.size()) != n)
-    fields.fail(fields.name(key),
-                "= " + state.dump() + ": must be an array of " + std::to_string(n) + " numbers");
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i)
-    x[i] = fields.finite(state[i], fields.name(key) + "[" + std::to_string(i) + "]");
-  return x;
+void read_guess(const JsonObject& top, Problem& problem) {
+  if (!top.has("guess")) return;
+  const JsonObject f = top.child("guess");
+  f.only({"state", "period"});
+  if (f.has("state")) problem.guess_state = state_vector(f, "state", problem.model->info());
+  if (f.has("period")) problem.guess_period = f.number("period", limits::kPeriodFlag);
+}
+
+void read_integrator(const JsonObject& top, IntegratorOptions& o) {
+  if (top.has("integrator")) {
+    const JsonObject f = top.child("integrator");
+    f.only({"abs_tol", "rel_tol", "max_phase_time", "initial_dt", "max_dt", "output_dt", "max_steps"});
+    o.abs_tol = read_number(f, "abs_tol", limits::kAbsTol, o.abs_tol);
+    o.rel_tol = read_number(f, "rel_tol", limits::kRelTol, o.rel_tol);
+    o.max_phase_time = read_number(f, "max_phase_time", limits::kMaxPhaseTime, o.max_phase_time);
+    o.initial_dt = read_number(f, "initial_dt", limits::kInitialDt, o.initial_dt);
+    o.max_dt = read_number(f, "max_dt", limits::kMaxDt, o.max_dt);
+    o.output_dt = read_number(f, "output_dt", limits::kOutputDt, o.output_dt);
+    o.max_steps = read_int(f, "max_steps", limits::kMaxSteps, o.max_steps);
+  }
+  o.validate();
+}
+
+void read_newton(const JsonObject& top, NewtonOptions& o) {
+  if (top.has("newton")) {
+    const JsonObject f = top.child("newton");
+    f.only({"max_iterations", "tolerance", "max_halvings"});
+    o.max_iterations = read_int(f, "max_iterations", limits::kNewtonIterations, o.max_iterations);
+    o.tolerance = read_number(f, "tolerance", limits::kNewtonTolerance, o.tolerance);
+    o.max_halvings = read_int(f, "max_halvings", limits::kNewtonHalvings, o.max_halvings);
+  }
+  o.validate();
+}
+
+// One pass-through Ipopt option: integers range-checked before narrowing to Ipopt's int.
+IpoptOptionValue ipopt_value(const JsonObject& f, const std::string& key) {
+  const json& v = f.object().at(key);
+  const std::string field = "ipopt." + schema::key_name(key);
+  if (v.is_number_integer())
+    return static_cast<int>(JsonObject::integer_value(v, field, limits::kIpoptInteger));
+  if (v.is_number()) return JsonObject::number_value(v, field, RealRule{});
+  if (v.is_string()) return v.get<std::string>();
+  schema::reject(field, echo_json(v), "an integer, a number or a string (an Ipopt option's value)");
+}
+
+void read_shooting(const JsonObject& top, const Problem& problem, ShootingOptions& o) {
+  if (top.has("shooting")) {
+    const JsonObject f = top.child("shooting");
+    f.only({"segments", "min_phase_duration", "max_phase_duration", "verify_tolerance",
+            "reference", "anchor_to_guess"});
+    o.segments = read_int(f, "segments", limits::kSegments, o.segments);
+    o.min_phase_duration = read_number(f, "min_phase_duration", limits::kMinPhaseDuration, o.min_phase_duration);
+    o.max_phase_duration = read_number(f, "max_phase_duration", limits::kMaxPhaseDuration, o.max_phase_duration);
+    o.verify_tolerance = read_number(f, "verify_tolerance", limits::kVerifyTolerance, o.verify_tolerance);
+    if (f.has("anchor_to_guess")) o.anchor_to_guess = f.boolean("anchor_to_guess");
+    if (f.has("reference")) {
+      const JsonObject r = f.child("reference");
+      r.only({"state", "period", "weight"});
+      if (r.has("state")) o.reference.state = state_vector(r, "state", problem.model->info());
+      if (r.has("period")) o.reference.period = r.number("period", limits::kReferencePeriod);
+      o.reference.weight = read_number(r, "weight", limits::kReferenceWeight, o.reference.weight);
+    }
+  }
+  if (top.has("ipopt")) {
+    const JsonObject f = top.child("ipopt");
+    for (const auto& item : f.object().items()) o.ipopt.emplace_back(item.key(), ipopt_value(f, item.key()));
+  }
+  o.validate();
+  if (o.max_phase_duration == 0.0 && o.min_phase_duration >= problem.integrator.max_phase_time)
+    schema::reject("shooting.min_phase_duration", format_number(o.min_phase_duration),
+                   "< integrator.max_phase_time (" + format_number(problem.integrator.max_phase_time) +
+                       "), the upper bound when shooting.max_phase_duration is 0");
+  check_ipopt_options(o.ipopt);  // Ipopt itself judges names, types and values
+}
+
+void read_search(const JsonObject& top, const ModelInfo& info, SearchOptions& o) {
+  if (top.has("search")) {
+    const JsonObject f = top.child("search");
+    f.only({"lower", "upper", "algorithm", "starts", "local_evaluations", "global_evaluations",
+            "seed", "candidate_defect", "duplicate_tolerance", "max_seconds"});
+    if (f.has("lower") != f.has("upper"))
+      throw InvalidInput(f.field(f.has("lower") ? "upper" : "lower") +
+                         ": missing (give search.lower and search.upper, or neither)");
+    if (f.has("lower")) {
+      o.lower = f.numbers("lower", info.state_dim(), RealRule{}, state_names(info));
+      o.upper = f.numbers("upper", info.state_dim(), RealRule{}, state_names(info));
+    }
+    if (f.has("algorithm"))
+      o.algorithm = parse_search_algorithm(
+          f.choice("algorithm", {"multistart-bobyqa", "multistart-neldermead", "mlsl", "crs2"}));
+    o.starts = read_int(f, "starts", limits::kSearchStarts, o.starts);
+    o.local_evaluations = read_int(f, "local_evaluations", limits::kLocalEvaluations, o.local_evaluations);
+    o.global_evaluations = read_int(f, "global_evaluations", limits::kGlobalEvaluations, o.global_evaluations);
+    if (f.has("seed")) o.seed = static_cast<unsigned>(f.integer("seed", limits::kSeed));
+    o.candidate_defect = read_number(f, "candidate_defect", limits::kCandidateDefect, o.candidate_defect);
+    o.duplicate_tolerance = read_number(f, "duplicate_tolerance", limits::kDuplicateTolerance, o.duplicate_tolerance);
+    o.max_seconds = read_number(f, "max_seconds", limits::kMaxSeconds, o.max_seconds);
+  }
+  o.validate(info.state_dim());
+}
+
+void read_ivp(const JsonObject& top, const ModelInfo& info, IvpOptions& o) {
+  if (top.has("ivp")) {
+    const JsonObject f = top.child("ivp");
+    f.only({"start", "events", "period"});
+    if (f.has("start")) o.start = f.numbers("start", info.state_dim(), RealRule{}, state_names(info));
+    o.events = read_int(f, "events", limits::kIvpEvents, o.events);
+    o.period = read_number(f, "period", limits::kIvpPeriod, o.period);
+  }
+  o.validate();
+}
+
+void read_continuation(const JsonObject& top, Problem& problem) {
+  if (!top.has("continuation")) return;
+  const ModelInfo& info = problem.model->info();
+  const JsonObject f = top.child("continuation");
+  f.only({"param", "from", "to", "step", "min_step", "max_step", "method", "cycle_steps",
+          "cascade", "max_points", "max_seconds"});
+  for (const char* key : {"param", "from", "to"})
+    if (!f.has(key)) throw InvalidInput(f.field(key) + ": missing (param, from and to go together)");
+  std::vector<std::string> names;
+  for (const auto& spec : info.parameters) names.push_back(spec.name);
+  ContinuationOptions o;
+  o.parameter = f.choice("param", names);
+  const ParameterSpec& spec = info.parameters[parameter_index(info.parameters, o.parameter, info.name)];
+  o.from = f.number("from", RealRule{});
+  validate_parameter(spec, o.from, info.name, "continuation.from");
+  o.to = f.number("to", RealRule{});
+  validate_parameter(spec, o.to, info.name, "continuation.to");
+  Problem::ContinuationGiven& given = problem.continuation_given;
+  auto step = [&](const char* key, std::optional<double>& out) {
+    if (f.has(key)) out = f.number(key, limits::kContinuationStep);
+    return GivenStep{out, f.field(key), "", false};
+  };
+  resolve_steps(step("step", given.step), step("min_step", given.min_step),
+                step("max_step", given.max_step), o);
+  if (f.has("method"))
+    o.method = f.choice("method", {"arclength", "natural"}) == "natural" ? ContinuationMethod::kNatural
+                                                                          : ContinuationMethod::kArclength;
+  if (f.has("cycle_steps")) given.cycle_steps = static_cast<int>(f.integer("cycle_steps", limits::kCycleSteps));
+  o.cycle_steps = given.cycle_steps.value_or(1);
+  if (f.has("cascade")) {
+    given.cascade = static_cast<int>(f.integer("cascade", limits::kCycleSteps));
+    if (*given.cascade < o.cycle_steps)
+      schema::reject("continuation.cascade", std::to_string(*given.cascade),
+                     ">= continuation.cycle_steps (" + std::to_string(o.cycle_steps) +
+                         "): the period the branches double up to");
+  }
+  o.max_points = read_int(f, "max_points", limits::kMaxPoints, o.max_points);
+  o.max_seconds = read_number(f, "max_seconds", limits::kMaxSeconds, o.max_seconds);
+  o.validate();
+  problem.continuation = o;
+}
+
+// Everything the file says; errors name its fields (the caller puts the file in front).
+void read_file(const std::string& text, const ModelRegistry& registry, Problem& problem) {
+  const json doc = schema::parse_json(text);
+  const JsonObject top(doc, "");
+  top.only({"description", "model", "params", "guess", "integrator", "newton", "shooting",
+            "ipopt", "search", "ivp", "continuation"});
+  if (top.has("description")) problem.description = top.text("description");
+  read_model(top, registry, problem);
+  read_params(top, problem);
+  read_guess(top, problem);
+  read_integrator(top, problem.integrator);
+  read_newton(top, problem.newton);
+  read_shooting(top, problem, problem.shooting);
+  read_search(top, problem.model->info(), problem.search);
+  read_ivp(top, problem.model->info(), problem.ivp);
+  read_continuation(top, problem);
 }
 
 }  // namespace
 
 Problem parse_problem(const std::string& json_text, const std::string& source,
                       const ModelRegistry& registry, const ParameterOverrides& overrides) {
-  json doc;
-  try {
-    doc = json::parse(json_text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for e.g. 1e999
-    throw InvalidInput(source + ": malformed JSON: " + e.what());
-  }
-  const Fields top(doc, "", source);
-  top.only({"description", "model", "params", "guess", "integrator", "newton", "shooting",
-            "ipopt", "search", "ivp", "continuation"});
-  if (!top.has("model")) top.fail("model", "is missing (accepted: a registered model name)");
-
   Problem problem;
   problem.source = source;
-  if (top.has("description")) problem.description = top.text("description");
   try {
-    problem.model = registry.create(top.text("model"));
+    read_file(json_text, registry, problem);
   } catch (const InvalidInput& e) {
-    throw InvalidInput(source + ": 'model': " + e.what());
+    throw InvalidInput(echo_path(source) + ": " + e.what());
   }
+  // Overrides are flags: named as such, with the model whose range they must fit.
   const ModelInfo& info = problem.model->info();
-
-  // Parameters: defaults, then the file, then overrides; each validated.
-  ParameterOverrides given;
-  if (top.has("params")) {
-    const Fields params = top.child("params");
-    for (const auto& item : params.object().items())
-      given[item.key()] = params.finite(item.value(), params.name(item.key()));
-  }
-  problem.file_params = Eigen::VectorXd(info.parameter_count());
-  for (int i = 0; i < info.parameter_count(); ++i) {
-    const auto it = given.find(info.parameters[i].name);
-    problem.file_params[i] = it != given.end() ? it->second : info.parameters[i].default_value;
-  }
-  try {
-    for (const auto& [name, value] : overrides) given[name] = value;
-    problem.params = make_parameter_vector(info.parameters, given, info.name);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(source + ": " + e.what());
-  }
-
-  if (top.has("guess")) {
-    const Fields guess = top.child("guess");
-    guess.only({"state", "period"});
-    if (guess.has("state")) problem.guess_state = state_array(guess, "state", info.state_dim());
-    if (guess.has("period")) {
-      const double T = guess.number("period", 0.0);
-      if (!(T > 0.0)) guess.fail(guess.name("period"), "= " + format_number(T) + ": must be > 0");
-      problem.guess_period = T;
+  problem.params = problem.file_params;
+  for (const auto& [name, value] : overrides) {
+    const std::string field = "--set " + schema::key_name(name);
+    int index = -1;
+    for (int i = 0; i < info.parameter_count(); ++i)
+      if (info.parameters[i].name == name) index = i;
+    if (index < 0) {
+      std::string names;
+      for (const auto& spec : info.parameters) names += (names.empty() ? "" : ", ") + spec.name;
+      schema::reject(field, format_number(value),
+                     "a parameter of model " + info.name + " of " + echo_path(source) +
+                         " (accepted: " + names + ")");
     }
-  }
-
-  if (top.has("integrator")) {
-    const Fields f = top.child("integrator");
-    f.only({"abs_tol", "rel_tol", "max_phase_time", "initial_dt", "max_dt", "output_dt"});
-    IntegratorOptions& o = problem.integrator;
-    o.abs_tol = f.number("abs_tol", o.abs_tol);
-    o.rel_tol = f.number("rel_tol", o.rel_tol);
-    o.max_phase_time = f.number("max_phase_time", o.max_phase_time);
-    o.initial_dt = f.number("initial_dt", o.initial_dt);
-    o.max_dt = f.number("max_dt", o.max_dt);
-    o.output_dt = f.number("output_dt", o.output_dt);
-  }
-  validate_in_file(problem.integrator, source);
-
-  if (top.has("newton")) {
-    const Fields f = top.child("newton");
-    f.only({"max_iterations", "tolerance", "max_halvings"});
-    NewtonOptions& o = problem.newton;
-    o.max_iterations = f.integer("max_iterations", o.max_iterations);
-    o.tolerance = f.number("tolerance", o.tolerance);
-    o.max_halvings = f.integer("max_halvings", o.max_halvings);
-  }
-  validate_in_file(problem.newton, source);
-
-  if (top.has("shooting")) {
-    const Fields f = top.child("shooting");
-    f.only({"segments", "min_phase_duration", "max_phase_duration", "verify_tolerance",
-            "reference", "anchor_to_guess"});
-    ShootingOptions& o = problem.shooting;
-    o.segments = f.integer("segments", o.segments);
-    o.min_phase_duration = f.number("min_phase_duration", o.min_phase_duration);
-    o.max_phase_duration = f.number("max_phase_duration", o.max_phase_duration);
-    o.verify_tolerance = f.number("verify_tolerance", o.verify_tolerance);
-    o.anchor_to_guess = f.boolean("anchor_to_guess", o.anchor_to_guess);
-    if (f.has("reference")) {
-      const Fields r = f.child("reference");
-      r.only({"state", "period", "weight"});
-      if (r.has("state")) o.reference.state = state_array(r, "state", info.state_dim());
-      if (r.has("period")) o.reference.period = r.number("period", 0.0);
-      o.reference.weight = r.number("weight", o.reference.weight);
-    }
-  }
-  if (top.has("ipopt")) {
-    const Fields f = top.child("ipopt");
-    for (const auto& item : f.object().items()) {
-      const json& v = item.value();
-      if (v.is_number_integer())
-        problem.shooting.ipopt.emplace_back(item.key(), static_cast<int>(v.get<long long>()));
-      else if (v.is_number())
-        problem.shooting.ipopt.emplace_back(item.key(), f.finite(v, f.name(item.key())));
-      else if (v.is_string())
-        problem.shooting.ipopt.emplace_back(item.key(), v.get<std::string>());
-      else
-        f.fail(f.name(item.key()), "= " + v.dump() + ": must be an integer, number or string");
-    }
-  }
-  validate_in_file(problem.shooting, source);
-
-  if (top.has("search")) {
-    const Fields f = top.child("search");
-    f.only({"lower", "upper", "algorithm", "starts", "local_evaluations", "global_evaluations",
-            "seed", "candidate_defect", "duplicate_tolerance"});
-    SearchOptions& o = problem.search;
-    auto box = [&](const char* key) {
-      const Eigen::VectorXd v = state_array(f, key, info.state_dim());
-      return std::vector<double>(v.data(), v.data() + v.size());
-    };
-    if (f.has("lower")) o.lower = box("lower");
-    if (f.has("upper")) o.upper = box("upper");
-    if (f.has("algorithm")) {
-      try {
-        o.algorithm = parse_search_algorithm(f.text("algorithm"));
-      } catch (const InvalidInput& e) {
-        throw InvalidInput(source + ": 'search.algorithm': " + e.what());
-      }
-    }
-    o.starts = f.integer("starts", o.starts);
-    o.local_evaluations = f.integer("local_evaluations", o.local_evaluations);
-    o.global_evaluations = f.integer("global_evaluations", o.global_evaluations);
-    const int seed = f.integer("seed", static_cast<int>(o.seed));
-    if (seed < 0) f.fail(f.name("seed"), "= " + std::to_string(seed) + ": must be an integer >= 0");
-    o.seed = static_cast<unsigned>(seed);
-    o.candidate_defect = f.number("candidate_defect", o.candidate_defect);
-    o.duplicate_tolerance = f.number("duplicate_tolerance", o.duplicate_tolerance);
-    if (o.lower.empty() != o.upper.empty())
-      f.fail(f.name(o.lower.empty() ? "lower" : "upper"), "is missing: give both or neither");
-  }
-  try {
-    problem.search.validate(info.state_dim());
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(source + ": " + e.what());
-  }
-
-  if (top.has("ivp")) {
-    const Fields f = top.child("ivp");
-    f.only({"start", "events", "period"});
-    IvpOptions& o = problem.ivp;
-    if (f.has("start")) {
-      const Eigen::VectorXd v = state_array(f, "start", info.state_dim());
-      o.start.assign(v.data(), v.data() + v.size());
-    }
-    o.events = f.integer("events", o.events);
-    o.period = f.number("period", o.period);
-  }
-  validate_in_file(problem.ivp, source);
-
-  if (top.has("continuation")) {
-    const Fields f = top.child("continuation");
-    f.only({"param", "from", "to", "step", "min_step", "max_step", "method", "cycle_steps",
-            "cascade"});
-    for (const char* key : {"param", "from", "to"})
-      if (!f.has(key)) f.fail(f.name(key), "is missing");
-    ContinuationOptions o;
-    o.parameter = f.text("param");
-    o.from = f.number("from", 0.0);
-    o.to = f.number("to", 0.0);
-    o.step = f.number("step", o.step);
-    o.min_step = f.number("min_step", o.min_step);
-    o.max_step = f.number("max_step", o.max_step);
-    if (f.has("method")) {
-      const std::string m = f.text("method");
-      if (m != "arclength" && m != "natural")
-        f.fail(f.name("method"), "= \"" + m + "\": accepted: arclength, natural");
-      o.method = m == "natural" ? ContinuationMethod::kNatural : ContinuationMethod::kArclength;
-    }
-    o.cycle_steps = f.integer("cycle_steps", o.cycle_steps);
-    problem.cascade = f.integer("cascade", o.cycle_steps);
-    try {
-      o.validate();
-      parameter_index(info.parameters, o.parameter, info.name);
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(source + ": 'continuation': " + e.what());
-    }
-    problem.continuation = o;
+    validate_parameter(info.parameters[index], value, info.name, field);
+    problem.params[index] = value;
   }
   return problem;
 }
 
 Problem load_problem_file(const std::string& path, const ModelRegistry& registry,
                           const ParameterOverrides& overrides) {
-  std::ifstream in(path);
-  if (!in) throw InvalidInput(path + ": cannot open problem file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InvalidInput(path + ": cannot read problem file");
-  return parse_problem(text.str(), path, registry, overrides);
+  const std::string name = echo_path(path);
+  // Non-blocking, so that a named pipe is seen for what it is instead of waiting forever
+  // for a writer; a regular file reads the same either way.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InvalidInput(name + ": cannot open problem file: " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw InvalidInput(name + ": cannot read problem file: " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw InvalidInput(name + ": is a directory, not a problem file (JSON)");
+  if (S_ISFIFO(st.st_mode))
+    throw InvalidInput(name + ": is a named pipe (FIFO), not a regular file: a problem file is "
+                       "read whole, from a file");
+  if (!S_ISREG(st.st_mode))
+    throw InvalidInput(name + ": is not a regular file (a device or socket): give a problem file (JSON)");
+  if (st.st_size > kMaxProblemFileBytes)
+    throw InvalidInput(name + ": is " + std::to_string(st.st_size) +
+                       " bytes: a problem file is at most 16 MiB (the shipped ones are under 2 kB)");
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t got = ::read(fd, &text[done], text.size() - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw InvalidInput(name + ": cannot read problem file: " + std::strerror(errno));
+    if (got == 0) break;  // shrank while being read: parse what is there
+    done += static_cast<std::size_t>(got);
+  }
+  text.resize(done);
+  return parse_problem(text, path, registry, overrides);
 }
 
 }  // namespace gaitcycle

@@ -9,10 +9,13 @@
 #include <optional>
 #include <mutex>
 
+#include <sstream>
+
+#include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -176,24 +179,20 @@ const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
   return "Unknown";
 }
 
-void set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOptionValue& value) {
-  bool ok = false;
-  std::string text;
-  if (const int* i = std::get_if<int>(&value)) {
-    ok = list.SetIntegerValue(name, *i);
-    text = std::to_string(*i);
+// The text of an option's value, for messages.
+std::string value_text(const IpoptOptionValue& value) {
+  if (const int* i = std::get_if<int>(&value)) return std::to_string(*i);
+  if (const double* d = std::get_if<double>(&value)) return format_number(*d);
+  return echo_text(std::get<std::string>(value));
+}
+
+// Sets one option; false if Ipopt rejects it (it says why on its error journal).
+bool set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOptionValue& value) {
+  if (const int* i = std::get_if<int>(&value))
     // Ipopt is strict about types: an integer given for a numeric option is fine too.
-    if (!ok) ok = list.SetNumericValue(name, *i);
-  } else if (const double* d = std::get_if<double>(&value)) {
-    ok = list.SetNumericValue(name, *d);
-    text = format_number(*d);
-  } else {
-    text = std::get<std::string>(value);
-    ok = list.SetStringValue(name, text);
-  }
-  if (!ok)
-    throw InvalidInput("ipopt option '" + name + "' = " + text +
-                       ": rejected by Ipopt (unknown option, wrong type or out of range)");
+    return list.SetIntegerValue(name, *i) || list.SetNumericValue(name, *i);
+  if (const double* d = std::get_if<double>(&value)) return list.SetNumericValue(name, *d);
+  return list.SetStringValue(name, std::get<std::string>(value));
 }
 
 // What one Ipopt solve returns.
@@ -217,14 +216,40 @@ std::mutex& ipopt_mutex() {
   return mutex;
 }
 
-IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
-                   const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
-  const std::lock_guard<std::mutex> lock(ipopt_mutex());  // before `app`: released after it
-  int print_level = 0;
-  for (const auto& [name, value] : overrides)
-    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
-      new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
+// An IpoptApplication that never writes to standard output: its console journal (what
+// print_level > 0 shows) goes to standard error, so --json output stays parseable, and its
+// error messages are also kept in `errors`, for the message when it rejects an option.
+class QuietIpopt {
+ public:
+  explicit QuietIpopt(bool console) : app_(new Ipopt::IpoptApplication(/*create_console_out=*/false)) {
+    if (console) app_->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
+    Ipopt::SmartPtr<Ipopt::StreamJournal> errors = new Ipopt::StreamJournal("gaitcycle_errors", Ipopt::J_ERROR);
+    errors->SetOutputStream(&errors_);
+    app_->Jnlst()->AddJournal(Ipopt::GetRawPtr(errors));
+  }
+  Ipopt::IpoptApplication& operator*() { return *app_; }
+  Ipopt::IpoptApplication* operator->() { return Ipopt::GetRawPtr(app_); }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app() { return app_; }
+  /// Ipopt's error messages so far, on one line, bounded.
+  std::string errors() const {
+    std::string text = errors_.str();
+    // "Exception of type: OPTION_INVALID in file ... at line 321: Exception message: WHY"
+    const std::string kWhy = "Exception message: ";
+    if (text.find(kWhy) != std::string::npos) text = text.substr(text.find(kWhy) + kWhy.size());
+    for (char& c : text)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return echo_plain(text, 2 * kEchoLimit);
+  }
+
+ private:
+  std::ostringstream errors_;  // outlives the journal: declared before app_
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+};
+
+// Applies gaitcycle's defaults, then the user's options; throws InvalidInput naming the
+// first one Ipopt rejects.
+void configure(QuietIpopt& app, const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
   Ipopt::OptionsList& list = *app->Options();
   // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
   // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
@@ -234,20 +259,43 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   set_option(list, "acceptable_tol", 1e-9);
   set_option(list, "acceptable_constr_viol_tol", 1e-9);
   set_option(list, "max_iter", 200);
+  // Bounded work: a solve takes milliseconds; this stops a pathological one.
+  set_option(list, "max_cpu_time", limits::kIpoptMaxCpuSeconds);
   set_option(list, "print_level", 0);
   set_option(list, "sb", std::string("yes"));
   // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
   // less time (bench/bench_fixed_point, README).
   set_option(list, "hessian_approximation", std::string("exact"));
-  for (const auto& [name, value] : overrides) set_option(list, name, value);
+  for (const auto& [name, value] : overrides)
+    if (!set_option(list, name, value))
+      schema::reject("ipopt." + echo_plain(name, kEchoLimit), value_text(value),
+                     "an option and value Ipopt accepts (Ipopt: " + app.errors() + ")");
+}
+
+int console_level(const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  int print_level = 0;
+  for (const auto& [name, value] : overrides)
+    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
+  return print_level;
+}
+
+// Statuses that mean the options, not the problem, are at fault.
+bool option_failure(Ipopt::ApplicationReturnStatus status) {
+  return status == Ipopt::Invalid_Option;
+}
+
+IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
+                   const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());  // before `app`: released after it
+  QuietIpopt app(console_level(overrides) > 0);
+  configure(app, overrides);
   IpoptRun run;
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    run.status = "Initialization_Failed";
-    run.z = z0;
-    return run;
-  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw InvalidInput("ipopt options: rejected by Ipopt (" + app.errors() + ")");
   Ipopt::SmartPtr<ShootingTnlp> tnlp = new ShootingTnlp(problem, z0);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(tnlp);
+  if (option_failure(status))  // e.g. linear_solver ma27 where no HSL library is installed
+    throw InvalidInput("ipopt options: rejected by Ipopt (" + app.errors() + ")");
   run.status = ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   run.z = tnlp->solution();
@@ -257,16 +305,95 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   return run;
 }
 
+// One variable, one constraint x = 1, no objective: the smallest problem an option check
+// can run Ipopt on (options such as linear_solver are only tried when a solve starts).
+class OneVariableTnlp : public Ipopt::TNLP {
+ public:
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = m = nnz_jac_g = 1;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    *x_l = -kIpoptInfinity;
+    *x_u = kIpoptInfinity;
+    *g_l = *g_u = 1.0;
+    return true;
+  }
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    *x = 0.0;
+    return true;
+  }
+  bool eval_f(Index, const Number*, bool, Number& f) override { return f = 0.0, true; }
+  bool eval_grad_f(Index, const Number*, bool, Number* g) override { return *g = 0.0, true; }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override { return *g = *x, true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* row, Index* col,
+                  Number* values) override {
+    if (values)
+      *values = 1.0;
+    else
+      *row = *col = 0;
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*,
+              Index*, Number*) override {
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+};
+
+// Whether Ipopt accepts `options` through a whole (tiny) solve; `why` gets its errors.
+bool ipopt_accepts(const std::vector<std::pair<std::string, IpoptOptionValue>>& options,
+                   std::string* why) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
+  QuietIpopt app(/*console=*/false);
+  configure(app, options);
+  if (app->Initialize() == Ipopt::Solve_Succeeded) {
+    Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new OneVariableTnlp();
+    if (!option_failure(app->OptimizeTNLP(tnlp))) return true;
+  }
+  *why = app.errors();
+  return false;
+}
+
 }  // namespace
 
 void ShootingOptions::validate() const {
-  constexpr const char* kGroup = "shooting";
-  require_integer_in(kGroup, "segments", segments, 1, 1000);
-  require_positive(kGroup, "min_phase_duration", min_phase_duration);
-  require_non_negative(kGroup, "max_phase_duration", max_phase_duration,
-                       "0: the integrator's max_phase_time");
-  require_positive(kGroup, "verify_tolerance", verify_tolerance);
-  require_positive(kGroup, "reference.weight", reference.weight);
+  using schema::check;
+  check("shooting.segments", std::int64_t{segments}, limits::kSegments);
+  check("shooting.min_phase_duration", min_phase_duration, limits::kMinPhaseDuration);
+  check("shooting.max_phase_duration", max_phase_duration, limits::kMaxPhaseDuration);
+  if (max_phase_duration > 0.0 && min_phase_duration > max_phase_duration)
+    schema::reject("shooting.min_phase_duration", format_number(min_phase_duration),
+                   "<= shooting.max_phase_duration (" + format_number(max_phase_duration) + ")");
+  check("shooting.verify_tolerance", verify_tolerance, limits::kVerifyTolerance);
+  if (reference.period) check("shooting.reference.period", *reference.period, limits::kReferencePeriod);
+  if (reference.state)
+    for (Eigen::Index i = 0; i < reference.state->size(); ++i)
+      check("shooting.reference.state[" + std::to_string(i) + "]", (*reference.state)[i],
+            schema::RealRule{});
+  check("shooting.reference.weight", reference.weight, limits::kReferenceWeight);
+  for (const auto& [name, value] : ipopt)
+    if (const double* d = std::get_if<double>(&value))
+      check("ipopt." + name, *d, schema::RealRule{});
+}
+
+void check_ipopt_options(const std::vector<std::pair<std::string, IpoptOptionValue>>& options) {
+  if (options.empty()) return;
+  std::string why;
+  if (ipopt_accepts(options, &why)) return;  // configure() names an option Ipopt rejects at once
+  // Rejected only when the solve started (e.g. linear_solver ma27 without HSL): find which.
+  for (const auto& option : options) {
+    std::string alone;
+    if (!ipopt_accepts({option}, &alone))
+      schema::reject("ipopt." + echo_plain(option.first, kEchoLimit), value_text(option.second),
+                     "an option and value Ipopt can use (Ipopt: " + alone + ")");
+  }
+  throw InvalidInput("ipopt: these options together are rejected by Ipopt (" + why + ")");
 }
 
 const char* to_string(ShootingStatus status) {
@@ -387,6 +514,10 @@ void check_solve_inputs(const HybridModel& model, const Eigen::VectorXd& guess,
                         const IntegratorOptions& integrator) {
   options.validate();
   integrator.validate();
+  if (options.max_phase_duration == 0.0 && options.min_phase_duration >= integrator.max_phase_time)
+    schema::reject("shooting.min_phase_duration", format_number(options.min_phase_duration),
+                   "< integrator.max_phase_time (" + format_number(integrator.max_phase_time) +
+                       "), the upper bound when shooting.max_phase_duration is 0");
   check_dimensions(model, guess, p, "guess state");
 }
 
@@ -422,8 +553,8 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
   if (!probe.completed()) {
     ShootingResult result;
     result.status = ShootingStatus::kGuessFailed;
-    result.message = "the guess does not complete a step, so its period is unknown (give a "
-                     "period guess): " + probe.message;
+    result.message = "the guess falls (its step does not complete), so it has no period to "
+                     "start from (give a period guess): " + probe.message;
     result.x = guess;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

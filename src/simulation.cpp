@@ -5,19 +5,22 @@
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 #include "phase_integrator.hpp"
 
 namespace gaitcycle {
 
 void IntegratorOptions::validate() const {
-  constexpr const char* kGroup = "integrator";
-  require_positive(kGroup, "abs_tol", abs_tol);
-  require_positive(kGroup, "rel_tol", rel_tol);
-  require_positive(kGroup, "max_phase_time", max_phase_time);
-  require_positive(kGroup, "initial_dt", initial_dt);
-  require_non_negative(kGroup, "max_dt", max_dt, "0: unbounded");
-  require_non_negative(kGroup, "output_dt", output_dt, "0: every integrator step");
+  using schema::check;
+  check("integrator.abs_tol", abs_tol, limits::kAbsTol);
+  check("integrator.rel_tol", rel_tol, limits::kRelTol);
+  check("integrator.max_phase_time", max_phase_time, limits::kMaxPhaseTime);
+  check("integrator.initial_dt", initial_dt, limits::kInitialDt);
+  check("integrator.max_dt", max_dt, limits::kMaxDt);
+  check("integrator.output_dt", output_dt, limits::kOutputDt);
+  if (output_dt != 0.0 && output_dt < limits::kFinestOutputDt)
+    schema::reject("integrator.output_dt", format_number(output_dt), limits::kOutputDt.accepted());
+  check("integrator.max_steps", std::int64_t{max_steps}, limits::kMaxSteps);
 }
 
 const char* to_string(StepStatus status) {
@@ -141,11 +144,16 @@ StepResult simulate_step(const HybridModel& model, const Eigen::VectorXd& x0,
 
 WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
                          const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
-                         const TrajectoryRecorder* recorder) {
+                         const TrajectoryRecorder* recorder, const StopRequest& should_stop) {
   if (steps < 1) throw InvalidInput("steps = " + std::to_string(steps) + ": must be >= 1");
   WalkResult walk;
   walk.x_end = x0;
   for (int s = 0; s < steps; ++s) {
+    if (should_stop && should_stop()) {
+      walk.interrupted = true;
+      walk.message = "interrupted after " + std::to_string(s) + " of " + std::to_string(steps) + " steps";
+      return walk;
+    }
     StepResult step = simulate_step(model, walk.x_end, p, options, Sensitivity::kNone, recorder,
                                     walk.time, s);
     walk.events.insert(walk.events.end(), step.events.begin(), step.events.end());

@@ -19,6 +19,10 @@ add_executable(gaitcycle_tests
   test_trust.cpp
   test_cli_trust.cpp
   test_sweep.cpp
+  test_bad_inputs.cpp
+  test_interrupts.cpp
+  test_output_files.cpp
+  test_limits.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE

@@ -114,9 +114,9 @@ TEST(Cli, ContinueTableTwoAndFlags) {
   EXPECT_EQ(nlohmann::json::parse(flags.out)["branches"][0]["points"].back()["parameter"], 0.01);
   expect_error("continue " + problem("simplest.json"), 2, "give --param, --from and --to");
   expect_error("continue " + problem("simplest.json") + " --param slope --from 0 --to 1", 2,
-               "unknown parameter 'slope'");
+               "--param = \"slope\": must be one of gamma");
   expect_error("continue " + problem("simplest.json") + " --param gamma --from 0.009 --to 0.01 --method euler",
-               2, "--method 'euler': accepted: arclength, natural");
+               2, "--method = \"euler\": must be one of arclength or natural");
 }
 
 TEST(Cli, FindPeriodTwoGait) {
@@ -188,30 +188,30 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   const std::string p = problem("simplest.json");
   expect_error("find /no/such/file.json", 2, "/no/such/file.json: cannot open problem file");
   expect_error("find " + bad, 2, "malformed JSON");
-  expect_error("find " + unknown, 2, "unknown model 'hexapod'");
-  expect_error("find " + p + " --set beta=1", 2, "unknown parameter 'beta'");
-  expect_error("find " + p + " --set gamma=nan", 2, "--set gamma: 'nan' is not a finite number");
-  expect_error("find " + p + " --set gamma=abc", 2, "'abc' is not a finite number");
-  expect_error("find " + p + " --set gamma=3", 2, "'gamma' of model 'simplest' = 3 is out of range");
-  expect_error("find " + p + " --set gamma", 2, "expected NAME=VALUE");
-  expect_error("find " + p + " --state 0.2,0.4", 2, "expected 4 comma-separated numbers");
+  expect_error("find " + unknown, 2, "model = \"hexapod\": must be one of compass, curved, flat or simplest");
+  expect_error("find " + p + " --set beta=1", 2, "--set beta = 1: must be a parameter of model simplest");
+  expect_error("find " + p + " --set gamma=nan", 2, "--set gamma = \"nan\": must be a finite number");
+  expect_error("find " + p + " --set gamma=abc", 2, "--set gamma = \"abc\": must be a finite number");
+  expect_error("find " + p + " --set gamma=3", 2, "--set gamma = 3: must be a number in [-0.78");
+  expect_error("find " + p + " --set gamma", 2, "must be NAME=VALUE");
+  expect_error("find " + p + " --state 0.2,0.4", 2, "--state = \"0.2,0.4\": must be 4 comma-separated finite numbers");
   expect_error("find " + p + " --frobnicate", 2, "frobnicate");
   expect_error("find", 2, "problem");
-  expect_error("simulate " + p + " --steps 0", 2, "--steps 0: must be an integer >= 1");
-  expect_error("find " + p + " --solver bvp4c", 2, "--solver 'bvp4c': accepted: ipopt, newton");
-  expect_error("find " + p + " --warm-start magic", 2, "--warm-start 'magic': accepted: guess, ivp, search");
+  expect_error("simulate " + p + " --steps 0", 2, "--steps = 0: must be an integer in [1, 100000]");
+  expect_error("find " + p + " --solver bvp4c", 2, "--solver = \"bvp4c\": must be one of ipopt or newton");
+  expect_error("find " + p + " --warm-start magic", 2, "--warm-start = \"magic\": must be one of guess, ivp or search");
   expect_error("find " + p + " --all --warm-start ivp", 2, "--all finds every gait with --warm-start search");
   expect_error("find " + p + " --all --solver newton", 2, "polishes its candidates with ipopt");
-  expect_error("find " + p + " --seed -5", 2, "--seed -5: must be an integer >= 0");
-  expect_error("find " + p + " --segments 0", 2, "--segments 0: must be an integer >= 1");
+  expect_error("find " + p + " --seed -5", 2, "--seed = -5: must be an integer in [0, 4294967295]");
+  expect_error("find " + p + " --segments 0", 2, "--segments = 0: must be an integer in [1, 1000]");
   const std::string bad_option = temp_path("bad_option.json");
   std::ofstream(bad_option) << R"({"model": "simplest", "guess": {"state": [0.2, 0.4, -0.2, -0.016],
                                    "period": 3.9}, "ipopt": {"tolerance": 1e-9}})";
-  expect_error("find " + bad_option, 2, "ipopt option 'tolerance' = 1e-09: rejected by Ipopt");
+  expect_error("find " + bad_option, 2, ": ipopt.tolerance = 1e-09: must be an option and value Ipopt accepts");
   // Newton needs the guess to complete a step; multiple shooting does not (it may find a
   // real, verified gait from a guess that falls), but a standing start gives it nothing.
   expect_error("find " + p + " --solver newton --state 0.2,0.4,-2,0", 1,
-               "no gait: " + p + ": newton guess_failed: the guess does not complete a step: "
+               "no gait: " + p + ": newton guess_failed: the guess falls (its step does not complete): "
                "step 0: fell forward");
   const std::string standing = temp_path("standing.json");
   std::ofstream(standing) << R"({"model": "simplest", "guess": {"state": [0, 0, 0, 0], "period": 0.01}})";
@@ -221,7 +221,8 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
 TEST(Cli, FailedOutputLeavesNoFile) {
   const CliRun r = run("simulate " + problem("simplest.json") + " --out /no/such/dir/walk.csv");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--out '/no/such/dir/walk.csv': cannot write"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--out = \"/no/such/dir/walk.csv\": its folder \"/no/such/dir\" does not exist"),
+            std::string::npos) << r.err;
 }
 
 TEST(Cli, ModelsListsParameters) {

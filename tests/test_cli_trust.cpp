@@ -97,7 +97,7 @@ TEST(CliTrust, OutExtensionDecidesTheFormat) {
   EXPECT_EQ(slurp(csv_file).rfind("branch,cycle_steps,gamma,theta_st", 0), 0u);
   const CliRun bad = run(base + " --out " + temp_path("branch.txt"));
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("accepted: .json"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("must end in .json"), std::string::npos) << bad.err;
   // simulate too: the JSON file carries the trajectory.
   const std::string sim = temp_path("walk.json");
   ASSERT_EQ(run("simulate " + problem("simplest.json") + " --steps 2 --out " + sim).exit_code, 0);

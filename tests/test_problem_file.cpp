@@ -61,42 +61,49 @@ TEST(ProblemFile, OptionsAreRead) {
 }
 
 TEST(ProblemFile, BadInputNamesTheProblem) {
-  EXPECT_MESSAGE_HAS(error_of("{\"model\": \"simplest\""), "malformed JSON");
-  EXPECT_MESSAGE_HAS(error_of("[1, 2]"), "must be a JSON object");
-  EXPECT_MESSAGE_HAS(error_of("{}"), "'model' is missing");
-  EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"), "unknown model 'biped9'");
-  EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"), "compass, curved, flat, simplest");
-  EXPECT_MESSAGE_HAS(error_of(R"({"model": 3})"), "'model' = 3: must be a string");
+  EXPECT_MESSAGE_HAS(error_of("{\"model\": \"simplest\""), "malformed JSON at line 1, column 20");
+  EXPECT_MESSAGE_HAS(error_of("[1, 2]"), "the file = [1,2]: must be a JSON object");
+  EXPECT_MESSAGE_HAS(error_of("{}"), "model: missing (accepted: one of compass, curved, flat or simplest)");
+  EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"),
+                     "model = \"biped9\": must be one of compass, curved, flat or simplest");
+  EXPECT_MESSAGE_HAS(error_of(R"({"model": 3})"), "model = 3: must be one of");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "tolerence": 1})"),
-                     "'tolerence' is not a known field");
+                     "tolerence: not a known field");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "params": {"beta": 1}})"),
-                     "unknown parameter 'beta' for model 'simplest' (accepted: gamma)");
+                     "params.beta = 1: must be a parameter of model simplest (accepted: gamma)");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "params": {"gamma": "steep"}})"),
-                     "'params.gamma' = \"steep\": must be a number");
+                     "params.gamma = \"steep\": must be a finite number");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "compass", "params": {"beta": -1}})"),
-                     "parameter 'beta' of model 'compass' = -1 is out of range: accepted [0, inf)");
+                     "params.beta = -1: must be a number in [0, inf) (compass: leg mass");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "compass", "params": {"a": 1}})"),
-                     "'a' of model 'compass' = 1 is out of range: accepted [0, 1)");
+                     "params.a = 1: must be a number in [0, 0.99] (compass:");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "params": {"gamma": 1e999}})"),
-                     "malformed JSON: [json.exception.out_of_range.406] number overflow");
+                     "malformed JSON: number overflow parsing '1e999'");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "newton": {"max_iterations": 1e12}})"),
-                     "'newton.max_iterations' = 1000000000000.0: must be an integer");
+                     "newton.max_iterations = 1000000000000: must be an integer in [1, 1000]");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "newton": {"max_iterations": 99999999999}})"),
-                     "must be an integer");
+                     "newton.max_iterations = 99999999999: must be an integer in [1, 1000]");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "guess": {"state": [0.2, 0.4]}})"),
-                     "'guess.state' = [0.2,0.4]: must be an array of 4 numbers");
+                     "guess.state = [0.2,0.4]: must be an array of 4 numbers (theta_st, phi, "
+                     "theta_st_dot, phi_dot)");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "guess": {"period": -3}})"),
-                     "'guess.period' = -3: must be > 0");
+                     "guess.period = -3: must be a number > 0");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "integrator": {"rel_tol": 0}})"),
-                     "integrator option 'rel_tol' = 0: must be a finite number > 0");
+                     "integrator.rel_tol = 0: must be a number in [1e-15, 1)");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest", "newton": {"max_iterations": 2.5}})"),
-                     "'newton.max_iterations' = 2.5: must be an integer");
+                     "newton.max_iterations = 2.5: must be an integer in [1, 1000]");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest"})", {{"gamma", 2.0}}),
-                     "'gamma' of model 'simplest' = 2 is out of range");
+                     "--set gamma = 2: must be a number in");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "simplest"})", {{"slope", 0.01}}),
-                     "unknown parameter 'slope'");
-  // Every message starts with the file name.
-  EXPECT_EQ(error_of(R"({"model": "compass", "params": {"beta": -1}})").rfind("test.json: ", 0), 0u);
+                     "--set slope = 0.01: must be a parameter of model simplest");
+  // Every message about the file's own fields starts with the file name, once.
+  const std::string m = error_of(R"({"model": "compass", "params": {"beta": -1}})");
+  EXPECT_EQ(m.rfind("test.json: ", 0), 0u);
+  EXPECT_EQ(m.find("test.json", 1), std::string::npos) << m;
+  // An integral number is an integer (1e2 = 100).
+  EXPECT_EQ(parse_problem(R"({"model": "simplest", "newton": {"max_iterations": 1e2}})", "t", registry())
+                .newton.max_iterations,
+            100);
 }
 
 TEST(ProblemFile, MissingFile) {

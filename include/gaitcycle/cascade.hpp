@@ -26,7 +26,9 @@ struct CascadeBranch {
 /// toward options.to and, on each branch, switches at the first period doubling met onto
 /// the doubled branch (switch_at_period_doubling) and follows it to options.to as well, as
 /// long as its steps per cycle do not exceed max_cycle_steps. Branches come in the order
-/// they were started; the first is the starting branch.
+/// they were started; the first is the starting branch. When options.should_stop asks to
+/// stop, the running branch ends (ContinuationStatus::kInterrupted) and no further one
+/// starts.
 std::vector<CascadeBranch> continue_cascade(std::shared_ptr<const HybridModel> base,
                                             const Eigen::VectorXd& guess, const Eigen::VectorXd& p,
                                             const ContinuationOptions& options, int max_cycle_steps,

@@ -25,6 +25,7 @@
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle {
 
@@ -48,6 +49,13 @@ struct ContinuationOptions {
   double tolerance = 1e-11;  ///< max |P(x) - x| at a branch point
   bool locate_bifurcations = true;  ///< locate folds, period doublings, Neimark-Sacker points
   int cycle_steps = 1;       ///< follow a period-k gait (k-step map)
+  /// Wall-clock limit of one branch: past it the branch ends (ContinuationStatus::kTimeLimit)
+  /// with the points computed. A shipped problem's branch takes well under a second.
+  double max_seconds = 3600.0;
+  /// Polled before every point (and inside bifurcation location); true ends the branch
+  /// with the points computed (ContinuationStatus::kInterrupted), and a cascade starts no
+  /// further branch. See stop.hpp.
+  StopRequest should_stop;
   /// If set (size n + 1: state, parameter), the first step heads away from this point (a
   /// branch born at a period doubling starts with a nearly vertical tangent).
   Eigen::VectorXd away_from;
@@ -87,6 +95,8 @@ enum class ContinuationStatus {
   kStepTooSmall,   ///< the corrector failed down to min_step (the gait ends or falls)
   kMaxPoints,      ///< ContinuationOptions::max_points reached
   kStartFailed,    ///< no gait at `from` near the start guess
+  kInterrupted,    ///< ContinuationOptions::should_stop asked to stop
+  kTimeLimit,      ///< ContinuationOptions::max_seconds passed
 };
 /// Short identifier, e.g. "reached_end".
 const char* to_string(ContinuationStatus status);

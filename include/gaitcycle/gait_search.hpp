@@ -18,6 +18,7 @@
 #include "gaitcycle/shooting.hpp"
 #include "gaitcycle/simulation.hpp"
 #include "gaitcycle/stability.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle {
 
@@ -48,6 +49,13 @@ struct SearchOptions {
   double candidate_defect = 2e-2;
   /// Two gaits are the same when their fixed points differ by less than this (max norm).
   double duplicate_tolerance = 1e-6;
+  /// Wall-clock limit: past it no further start or polish begins, and the gaits found so
+  /// far are returned (SearchResult::time_limit_reached). The default search takes
+  /// 0.2-2 s; ten minutes bounds a search whose options would run for hours.
+  double max_seconds = 600.0;
+  /// Polled before every start and polish; true stops the search with the gaits found so
+  /// far (SearchResult::interrupted). See stop.hpp.
+  StopRequest should_stop;
   void validate(int state_dim) const;  ///< throws InvalidInput naming the field
 };
 
@@ -74,6 +82,10 @@ struct SearchResult {
   int duplicates = 0;       ///< candidates that gave a gait already found
   double seconds = 0.0;     ///< wall-clock time
   std::string message;      ///< e.g. "no period-one gait found" with the statistics
+  /// Stopped by SearchOptions::should_stop: `gaits` holds those verified before the stop.
+  bool interrupted = false;
+  /// Stopped at SearchOptions::max_seconds: `gaits` holds those verified before it.
+  bool time_limit_reached = false;
 };
 
 /// Every period-one gait of `model` at parameters `p` (size m) in the box of `options`

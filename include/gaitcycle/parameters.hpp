@@ -32,8 +32,14 @@ struct ParameterSpec {
 int parameter_index(const std::vector<ParameterSpec>& specs, const std::string& name,
                     const std::string& model_name);
 
-/// Throws InvalidInput if `value` is non-finite or outside the spec's range.
+/// Throws InvalidInput if `value` is non-finite or outside the spec's range: "NAME = VALUE:
+/// must be a number in RANGE (MODEL: DESCRIPTION)"; the description says why a range ends
+/// where it does when that is not plain from the meaning.
 void validate_parameter(const ParameterSpec& spec, double value, const std::string& model_name);
+
+/// The same, naming the value `field` (e.g. "params.gamma" or "--set gamma").
+void validate_parameter(const ParameterSpec& spec, double value, const std::string& model_name,
+                        const std::string& field);
 
 /// Builds the parameter vector: defaults, overridden by `given` (all names checked), each
 /// value validated.

@@ -131,14 +131,24 @@ struct ShootingOptions {
   /// square solve alone.
   bool anchor_to_guess = true;
   /// Ipopt options applied after gaitcycle's defaults (tol and constr_viol_tol 1e-12,
-  /// acceptable_tol and acceptable_constr_viol_tol 1e-9,
-  /// max_iter 200, print_level 0, hessian_approximation exact, where "exact" is the
-  /// objective's Hessian without the constraints' curvature sum(lambda_i H_i), which
-  /// vanishes at a feasible point of the square problem; "limited-memory" is L-BFGS).
-  /// Any option Ipopt knows; an option Ipopt rejects is InvalidInput naming it.
+  /// acceptable_tol and acceptable_constr_viol_tol 1e-9, max_iter 200, max_cpu_time 60
+  /// (a solve takes milliseconds: this bounds a pathological one), print_level 0,
+  /// hessian_approximation exact, where "exact" is the objective's Hessian without the
+  /// constraints' curvature sum(lambda_i H_i), which vanishes at a feasible point of the
+  /// square problem; "limited-memory" is L-BFGS). Any option Ipopt knows; an option Ipopt
+  /// rejects is InvalidInput naming it (see check_ipopt_options). Ipopt's console output
+  /// (print_level > 0) goes to standard error, never to standard output; its
+  /// `output_file` option writes a file as usual.
   std::vector<std::pair<std::string, IpoptOptionValue>> ipopt;
   void validate() const;  ///< throws InvalidInput naming the field
 };
+
+/// Throws InvalidInput naming the first of `options` that Ipopt rejects: an unknown
+/// option, a wrong type or value, or one it cannot use on this machine (linear_solver ma27
+/// without the HSL library, which Ipopt reports only when a solve starts). Runs Ipopt once
+/// on a one-variable problem (and once per option to tell which, if that fails); takes the
+/// Ipopt lock. A solve with such options throws InvalidInput too, without naming the option.
+void check_ipopt_options(const std::vector<std::pair<std::string, IpoptOptionValue>>& options);
 
 /// How a multiple-shooting solve ended.
 enum class ShootingStatus {

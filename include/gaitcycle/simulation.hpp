@@ -24,18 +24,27 @@
 #include <vector>
 
 #include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle {
 
 /// Integrator settings. Defaults are the documented tolerances of the project.
 struct IntegratorOptions {
-  double abs_tol = 1e-10;        ///< odeint absolute error tolerance
-  double rel_tol = 1e-10;        ///< odeint relative error tolerance
+  /// odeint absolute error tolerance, at least 1e-15: finer cannot be met in double
+  /// arithmetic where a state crosses zero.
+  double abs_tol = 1e-10;
+  /// odeint relative error tolerance, at least 1e-15 (a few units of double rounding).
+  double rel_tol = 1e-10;
   double max_phase_time = 30.0;  ///< a phase longer than this without an event is a fall
   double initial_dt = 1e-3;      ///< first trial step of each phase
   double max_dt = 0.0;           ///< upper bound on the step (0: none)
-  double output_dt = 0.0;        ///< recorder sampling on the dense output (0: accepted steps)
-  /// Throws InvalidInput naming the offending field.
+  /// Recorder sampling on the dense output (0: every accepted step; else at least 1e-9).
+  double output_dt = 0.0;
+  /// Integrator steps per phase at most; more ends the step with
+  /// StepStatus::kIntegrationFailed and a message saying so. The built-in walkers need
+  /// ~9e4 for a whole 30-unit phase at the finest tolerance and stiffest accepted legs.
+  int max_steps = 1000000;
+  /// Throws InvalidInput naming the offending field ("integrator.rel_tol = ...").
   void validate() const;
 };
 
@@ -112,6 +121,9 @@ StepResult simulate_step(const HybridModel& model, const Eigen::VectorXd& x0,
 struct WalkResult {
   StepStatus status = StepStatus::kCompleted;  ///< of the last step attempted
   std::string message;       ///< what happened, with step, phase and time for a fall
+  /// The walk was stopped by its StopRequest before all steps were taken (the steps
+  /// taken are complete and reported; status is that of the last one).
+  bool interrupted = false;
   int steps_completed = 0;   ///< steps that ended in their last event
   double time = 0.0;         ///< time at the end (or at the failure)
   Eigen::VectorXd x_end;     ///< state at the end (or at the failure), size n
@@ -121,10 +133,12 @@ struct WalkResult {
   bool completed() const { return status == StepStatus::kCompleted; }
 };
 
-/// Simulates up to `steps` consecutive steps, stopping at the first failure (a fall).
+/// Simulates up to `steps` consecutive steps, stopping at the first failure (a fall), or
+/// before a step when `should_stop` returns true (then WalkResult::interrupted).
 WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
                          const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
-                         const TrajectoryRecorder* recorder = nullptr);
+                         const TrajectoryRecorder* recorder = nullptr,
+                         const StopRequest& should_stop = {});
 
 /// Checks that x has the model's state size and finite entries, and p the parameter size;
 /// throws InvalidInput naming `what` otherwise.

@@ -112,8 +112,15 @@ inline std::vector<ParameterSpec> biped_parameters(double gamma, double beta, do
       slope_parameter(gamma),
       {"beta", "leg mass / hip mass (0: Garcia's simplest walker)", beta, 0.0,
        std::numeric_limits<double>::infinity(), true, false},
-      {"a", "foot (bottom of the leg) to leg mass / leg length (b = 1 - a)", a, 0.0, 1.0, true,
-       false},
+      // As a -> 1 the leg mass sits at the hip and the swing leg's pendulum frequency
+      // 1/sqrt(1 - a) diverges: the integration stiffens with it. Measured (compass, default
+      // beta and slope): a solve from the shipped guess 2.3 s and a search 5 s at a = 0.99,
+      // but a solve 166 s at 0.999.
+      {"a",
+       "foot (bottom of the leg) to leg mass / leg length (b = 1 - a); at most 0.99, where "
+       "the swing leg's frequency 1/sqrt(1 - a) is 10 and the integration stiffens without "
+       "bound beyond (a solve at 0.999 took minutes)",
+       a, 0.0, 0.99, true, true},
   };
 }
 

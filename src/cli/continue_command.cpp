@@ -4,7 +4,11 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "continuation_steps.hpp"
+#include "echo.hpp"
 #include "format.hpp"
+#include "interrupt.hpp"
+#include "schema.hpp"
 #include "gaitcycle/cascade.hpp"
 #include "gaitcycle/continuation.hpp"
 #include "gaitcycle/errors.hpp"
@@ -88,54 +92,80 @@ nlohmann::ordered_json branches_json(const Problem& problem, const std::vector<C
 
 }  // namespace
 
+namespace {
+
+// The label of a value for messages: a flag as typed, a file's field with its file.
+GivenStep given(const std::optional<double>& flag, const char* flag_name,
+                const std::optional<double>& file_value, const char* field, const std::string& file) {
+  if (flag) return {flag, flag_name, "", true};
+  return {file_value, std::string("continuation.") + field, file, false};
+}
+
+}  // namespace
+
 int run_continue(const ContinueArgs& flags) {
-  if (!flags.out.empty()) output_format(flags.out);  // a bad extension fails before any work
+  // Checked before any work; meaningful only with --out.
+  const OutputFormat format = flags.out ? check_output_path(*flags.out) : OutputFormat::kJson;
   Problem problem = load_problem_file(flags.problem, cli_registry(), parse_overrides(flags.sets));
+  const ModelInfo& info = problem.model->info();
+  const std::string file = echo_path(problem.source);
   // The file's "continuation" section, overridden by the flags given.
   ContinuationOptions options = problem.continuation.value_or(ContinuationOptions{});
-  ContinueArgs args = flags;
-  if (args.param.empty()) args.param = options.parameter;
-  if (std::isnan(args.from)) args.from = problem.continuation ? options.from : args.from;
-  if (std::isnan(args.to)) args.to = problem.continuation ? options.to : args.to;
-  if (args.param.empty() || std::isnan(args.from) || std::isnan(args.to))
-    throw InvalidInput(problem.source + ": give --param, --from and --to (or a \"continuation\" "
-                       "section in the problem file)");
-  options.parameter = args.param;
-  options.from = args.from;
-  options.to = args.to;
-  if (args.step > 0) options.step = args.step;
-  if (args.min_step > 0) options.min_step = args.min_step;
-  if (args.max_step > 0) options.max_step = args.max_step;
-  options.max_step = std::max(options.max_step, options.step);
-  options.min_step = std::min(options.min_step, options.step);
-  if (args.method == "natural")
-    options.method = ContinuationMethod::kNatural;
-  else if (args.method == "arclength")
-    options.method = ContinuationMethod::kArclength;
-  else if (!args.method.empty())
-    throw InvalidInput("--method '" + args.method + "': accepted: arclength, natural");
-  if (args.cycle_steps != 0) options.cycle_steps = args.cycle_steps;
-  args.cycle_steps = options.cycle_steps;
-  if (args.cascade == 0) args.cascade = std::max(problem.cascade, options.cycle_steps);
+  const Problem::ContinuationGiven& in_file = problem.continuation_given;
+  if (!problem.continuation && !(flags.param && flags.from && flags.to))
+    throw InvalidInput(file + ": give --param, --from and --to (or a \"continuation\" section in "
+                       "the problem file)");
+  if (problem.continuation && flags.param && *flags.param != options.parameter && !(flags.from && flags.to))
+    throw InvalidInput("--param = " + echo_text(*flags.param) + ": give --from and --to with it (" +
+                       file + "'s continuation.from and continuation.to are values of " +
+                       options.parameter + ")");
+  if (flags.param) {
+    std::vector<std::string> names;
+    for (const auto& spec : info.parameters) names.push_back(spec.name);
+    options.parameter = schema::flag_choice("--param", *flags.param, names);
+  }
+  const int index = parameter_index(info.parameters, options.parameter, info.name);
+  const ParameterSpec& spec = info.parameters[index];
+  if (flags.from) validate_parameter(spec, options.from = *flags.from, info.name, "--from");
+  if (flags.to) validate_parameter(spec, options.to = *flags.to, info.name, "--to");
+  if (options.from == options.to)
+    schema::reject(flags.to ? "--to" : file + ": continuation.to", format_number(options.to),
+                   std::string("different from ") + (flags.from ? "--from" : "continuation.from") +
+                       " (" + format_number(options.from) + ")");
+  resolve_steps(given(flags.step, "--step", in_file.step, "step", problem.source),
+                given(flags.min_step, "--min-step", in_file.min_step, "min_step", problem.source),
+                given(flags.max_step, "--max-step", in_file.max_step, "max_step", problem.source),
+                options);
+  if (!flags.method.empty())
+    options.method = flags.method == "natural" ? ContinuationMethod::kNatural : ContinuationMethod::kArclength;
+  options.cycle_steps = flags.cycle_steps.value_or(in_file.cycle_steps.value_or(1));
+  const int cascade = flags.cascade.value_or(in_file.cascade.value_or(options.cycle_steps));
+  if (cascade < options.cycle_steps) {
+    const std::string cycle = flags.cycle_steps ? "--cycle-steps" : "continuation.cycle_steps of " + file;
+    if (flags.cascade || !flags.cycle_steps)
+      schema::reject(flags.cascade ? "--cascade" : file + ": continuation.cascade", std::to_string(cascade),
+                     ">= " + cycle + " (" + std::to_string(options.cycle_steps) +
+                         "): the period the branches double up to");
+    schema::reject("--cycle-steps", std::to_string(options.cycle_steps),
+                   "<= continuation.cascade of " + file + " (" + std::to_string(cascade) + ")");
+  }
+  options.should_stop = stop_request();
   options.validate();
-  if (args.cascade < args.cycle_steps || args.cascade > 64)
-    throw InvalidInput("--cascade " + std::to_string(args.cascade) +
-                       ": must be an integer in [--cycle-steps, 64]");
-  const ModelInfo& info = problem.model->info();
-  const int index = parameter_index(info.parameters, args.param, info.name);
-  problem.params[index] = args.from;
-  validate_parameter(info.parameters[index], args.from, info.name);
+  problem.params[index] = options.from;
 
   // The start: a period-K gait near the guess at `from` (or the search's most stable).
   Eigen::VectorXd guess;
-  if (!args.state.empty() || problem.guess_state) {
-    guess = initial_state(problem, args.state);
+  if (flags.state || problem.guess_state) {
+    guess = initial_state(problem, flags.state);
   } else {
-    const SearchResult s = find_all_gaits(*problem.model, problem.params, problem.search,
+    SearchOptions search = problem.search;
+    search.should_stop = stop_request();
+    const SearchResult s = find_all_gaits(*problem.model, problem.params, search,
                                           problem.shooting, problem.integrator);
+    throw_if_interrupted();  // no branch was started: nothing to keep
     if (s.gaits.empty()) {
-      std::cerr << "gaitcycle continue: no gait: " << problem.source << ": at " << args.param
-                << " = " << format_number(args.from) << ": " << s.message << "\n";
+      std::cerr << "gaitcycle continue: no gait: " << file << ": at " << options.parameter
+                << " = " << format_number(options.from) << ": " << s.message << "\n";
       return kExitNoGait;
     }
     guess = s.gaits.back().x;
@@ -146,7 +176,7 @@ int run_continue(const ContinueArgs& flags) {
     const FixedPointResult k = find_period_k_gait(problem.model, guess, problem.params,
                                                   options.cycle_steps, problem.newton, problem.integrator);
     if (!k.converged()) {
-      std::cerr << "gaitcycle continue: no gait: " << problem.source << ": " << k.message << "\n";
+      std::cerr << "gaitcycle continue: no gait: " << file << ": " << k.message << "\n";
       return kExitNoGait;
     }
     guess = k.x;
@@ -154,32 +184,39 @@ int run_continue(const ContinueArgs& flags) {
 
   // Follow period doublings onto the doubled branches, up to --cascade steps per cycle.
   const std::vector<CascadeBranch> branches =
-      continue_cascade(problem.model, guess, problem.params, options, args.cascade, problem.integrator);
+      continue_cascade(problem.model, guess, problem.params, options, cascade, problem.integrator);
   if (branches.front().result.status == ContinuationStatus::kStartFailed) {
-    std::cerr << "gaitcycle continue: no gait: " << problem.source << ": "
-              << branches.front().result.message << "\n";
+    std::cerr << "gaitcycle continue: no gait: " << file << ": " << branches.front().result.message << "\n";
     return kExitNoGait;
   }
-  const nlohmann::ordered_json result = branches_json(problem, branches, args.param);
-  if (!args.out.empty())
-    write_file_atomically(args.out, output_format(args.out) == OutputFormat::kJson
-                                        ? result.dump(2) + "\n"
-                                        : branches_csv(problem, branches, args.param));
-  if (args.json) {
+  // Interrupted: the points finished are written whole, and marked.
+  bool stopped = interrupted();
+  for (const CascadeBranch& b : branches) stopped = stopped || b.result.status == ContinuationStatus::kInterrupted;
+  nlohmann::ordered_json result = branches_json(problem, branches, options.parameter);
+  if (stopped) result["interrupted"] = true;
+  if (flags.out) {
+    std::string content = format == OutputFormat::kJson ? result.dump(2) + "\n"
+                                                         : branches_csv(problem, branches, options.parameter);
+    if (stopped && format == OutputFormat::kCsv)
+      content += std::string("# interrupted (") + interrupt_name() + "): the branches above end where it stopped\n";
+    write_output_file(*flags.out, content);
+  }
+  const int code = stopped ? interrupt_exit_code() : kExitOk;
+  if (flags.json) {
     std::cout << result.dump(2) << "\n";
-    return kExitOk;
+    return code;
   }
   for (const CascadeBranch& fb : branches) {
     const auto& r = fb.result;
     std::cout << "period-" << fb.cycle_steps << " branch: " << to_string(r.status) << ": "
               << r.message << ", " << format_number(r.seconds) << " s\n";
     if (!r.points.empty())
-      std::cout << "  from " << args.param << " = " << format_number(r.points.front().parameter)
+      std::cout << "  from " << options.parameter << " = " << format_number(r.points.front().parameter)
                 << " (theta_st " << format_number(r.points.front().x[0]) << ") to "
                 << format_number(r.points.back().parameter) << " (theta_st "
                 << format_number(r.points.back().x[0]) << ")\n";
     for (const Bifurcation& b : r.bifurcations) {
-      std::cout << "  " << to_string(b.type) << " at " << args.param << " = "
+      std::cout << "  " << to_string(b.type) << " at " << options.parameter << " = "
                 << format_number(b.point.parameter) << ", multipliers:";
       for (Eigen::Index i = 0; i < b.point.multipliers.size(); ++i)
         std::cout << " " << format_number(b.point.multipliers[i].real())
@@ -190,7 +227,7 @@ int run_continue(const ContinueArgs& flags) {
       std::cout << "\n";
     }
   }
-  return kExitOk;
+  return code;
 }
 
 }  // namespace gaitcycle::cli

@@ -11,7 +11,9 @@
 #include "gaitcycle/stability.hpp"
 #include "gaitcycle/warm_start.hpp"
 #include "gaitcycle/guess_check.hpp"
+#include "echo.hpp"
 #include "find_cycle.hpp"
+#include "interrupt.hpp"
 #include "report.hpp"
 #include "solvers.hpp"
 #include "user_guess.hpp"
@@ -37,15 +39,13 @@ FoundGait from_search(const Gait& gait, const SearchResult& search) {
 // The warm start: what the user asked for, else the guess if there is one, else search.
 std::string choose_warm_start(const FindArgs& args, const Problem& problem) {
   if (!args.warm_start.empty()) {
-    if (args.warm_start != "guess" && args.warm_start != "ivp" && args.warm_start != "search")
-      throw InvalidInput("--warm-start '" + args.warm_start + "': accepted: guess, ivp, search");
     if (args.all && args.warm_start != "search")
-      throw InvalidInput("--all finds every gait with --warm-start search, not '" +
-                         args.warm_start + "'");
+      throw InvalidInput("--all finds every gait with --warm-start search, not --warm-start " +
+                         args.warm_start);
     return args.warm_start;
   }
   if (args.all) return "search";
-  return (problem.guess_state || !args.state.empty()) ? "guess" : "search";
+  return (problem.guess_state || args.state) ? "guess" : "search";
 }
 
 // The K section states and step periods of a period-K gait of the base model.
@@ -62,26 +62,16 @@ nlohmann::ordered_json cycle_json(const RepeatedStepModel& cycle, const Eigen::V
 }
 
 int no_gait(const Problem& problem, const std::string& what) {
-  std::cerr << "gaitcycle find: no gait: " << problem.source << ": " << what << "\n";
+  throw_if_interrupted();  // a solve cut short by the signal is not an answer
+  std::cerr << "gaitcycle find: no gait: " << echo_path(problem.source) << ": " << what << "\n";
   return kExitNoGait;
-}
-
-void check_flags(const FindArgs& args) {
-  if (args.solver != "ipopt" && args.solver != "newton")
-    throw InvalidInput("--solver '" + args.solver + "': accepted: ipopt, newton");
-  if (args.segments != -1 && args.segments < 1)
-    throw InvalidInput("--segments " + std::to_string(args.segments) + ": must be an integer >= 1");
-  if (args.seed < -1)
-    throw InvalidInput("--seed " + std::to_string(args.seed) + ": must be an integer >= 0");
-  if (args.cycle_steps < 1 || args.cycle_steps > 64)
-    throw InvalidInput("--cycle-steps " + std::to_string(args.cycle_steps) +
-                       ": must be an integer in [1, 64]");
 }
 
 // One gait, printed as asked.
 int report_gait(const Problem& problem, const FoundGait& gait, const Stability& stability,
                 const FindArgs& args, const nlohmann::ordered_json& extra, const std::string& note,
                 const std::string& trailer) {
+  throw_if_interrupted();  // all or nothing: a single gait is not written half-way
   if (args.json) {
     auto j = gait_json(problem, gait, stability);
     j.update(extra);
@@ -112,10 +102,22 @@ int find_cycle(Problem& problem, const FindArgs& args) {
 }
 
 int find_by_search(const Problem& problem, const FindArgs& args) {
-  const SearchResult search = find_all_gaits(*problem.model, problem.params, problem.search,
-                                             problem.shooting, problem.integrator);
+  SearchOptions options = problem.search;
+  options.should_stop = stop_request();
+  const SearchResult search =
+      find_all_gaits(*problem.model, problem.params, options, problem.shooting, problem.integrator);
   nlohmann::ordered_json warm = {{"name", "search"}};
   warm.update(search_json(problem, search));
+  if (search.interrupted) {
+    // --all: the gaits verified before the signal, marked (the search did not finish);
+    // one gait: the most stable of an unfinished search is no answer.
+    if (!args.all) throw Interrupted();
+    if (args.json)
+      std::cout << gaits_json(problem, search, warm).dump(2) << "\n";
+    else
+      print_gaits(std::cout, problem, search);
+    return interrupt_exit_code();
+  }
   if (search.gaits.empty()) return no_gait(problem, search.message);
   if (args.all) {
     if (args.json)
@@ -172,14 +174,13 @@ int find_from_guess(const Problem& problem, const FindArgs& args) {
 }  // namespace
 
 int run_find(const FindArgs& args) {
-  check_flags(args);
   Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
-  if (args.seed >= 0) problem.search.seed = static_cast<unsigned>(args.seed);
-  if (args.segments != -1) problem.shooting.segments = args.segments;
+  if (args.seed) problem.search.seed = *args.seed;
+  if (args.segments) problem.shooting.segments = *args.segments;
   const std::string warm_start = choose_warm_start(args, problem);
   if (warm_start == "search" && args.solver == "newton")
     throw InvalidInput("--warm-start search polishes its candidates with ipopt; drop --solver newton");
-  if (!args.period.empty() && warm_start != "guess")
+  if (args.period && warm_start != "guess")
     throw InvalidInput("--period goes with a guess (--state or guess.state), not --warm-start " +
                        warm_start);
   if (args.cycle_steps > 1 && (warm_start != "guess" || args.all))

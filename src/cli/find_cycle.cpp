@@ -63,7 +63,7 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
   CycleAnswer answer;
   // The period asked for is the whole cycle's; a file's guess.period is a period-one one.
   std::optional<double> period = guess.period;
-  if (period && args.period.empty()) *period *= k;
+  if (period && !args.period) *period *= k;
 
   // 1. The direct K-step solve from the guess.
   FoundGait direct = solve_with(args.solver, problem, guess.state, period);

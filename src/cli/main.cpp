@@ -6,8 +6,13 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
+#include "interrupt.hpp"
+#include "limits.hpp"
+#include "schema.hpp"
 
 namespace {
+
+using namespace gaitcycle;
 
 // `--set NAME=VALUE`, repeatable, one value per occurrence (so it never swallows the
 // positional problem file).
@@ -17,10 +22,50 @@ void add_set_option(CLI::App& command, std::vector<std::string>& sets) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+// A flag taken as text and checked by `parse` (the schema): CLI11's own conversions would
+// turn 4294967296 into 0 for an unsigned, or let "nan" through for a double. Given twice,
+// a flag is an error (which one was meant?).
+template <class T, class Parse>
+void add_checked(CLI::App& command, const std::string& name, T& target, Parse parse,
+                 const std::string& help) {
+  command
+      .add_option_function<std::string>(
+          name, [&target, parse, name](const std::string& text) { target = parse(name, text); }, help)
+      ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
+}
+
+auto number(schema::RealRule rule) {
+  return [rule](const std::string& flag, const std::string& text) {
+    return schema::flag_number(flag, text, rule);
+  };
+}
+auto integer(schema::IntRule rule) {
+  return [rule](const std::string& flag, const std::string& text) {
+    return static_cast<int>(schema::flag_integer(flag, text, rule));
+  };
+}
+auto choice(std::vector<std::string> choices) {
+  return [choices](const std::string& flag, const std::string& text) {
+    return schema::flag_choice(flag, text, choices);
+  };
+}
+std::string text(const std::string&, const std::string& value) { return value; }
+
+// One line, however long the message (CLI11's own errors echo what was typed).
+std::string one_line(std::string message) {
+  constexpr std::size_t kLimit = 1000;
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (message.size() > kLimit) message = message.substr(0, kLimit) + "...";
+  return message;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace gaitcycle::cli;
+  namespace L = gaitcycle::limits;
+  install_interrupt_handlers();
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
   app.require_subcommand(1);
 
@@ -28,46 +73,59 @@ int main(int argc, char** argv) {
   auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess");
   find_cmd->add_option("problem", find.problem, "problem file (JSON)")->required();
   add_set_option(*find_cmd, find.sets);
-  find_cmd->add_option("--state", find.state, "initial guess x1,x2,... (overrides guess.state)");
-  find_cmd->add_option("--period", find.period,
-                       "period of the gait sought (with --cycle-steps K: of all K steps); "
-                       "default: guess.period with guess.state, else the guess's simulated step");
-  find_cmd->add_option("--solver", find.solver,
-                       "ipopt (multiple shooting, default) or newton (on the step map)");
-  find_cmd->add_option("--segments", find.segments, "shooting segments per phase (default 4)");
-  find_cmd->add_option("--warm-start", find.warm_start,
-                       "guess (the problem's guess), ivp (the paper's IVP route) or search "
-                       "(global search); default: guess if there is one, else search");
+  add_checked(*find_cmd, "--state", find.state, text,
+              "initial guess x1,x2,... (overrides guess.state)");
+  add_checked(*find_cmd, "--period", find.period, number(L::kPeriodFlag),
+              "period of the gait sought (with --cycle-steps K: of all K steps); "
+              "default: guess.period with guess.state, else the guess's simulated step");
+  add_checked(*find_cmd, "--solver", find.solver, choice({"ipopt", "newton"}),
+              "ipopt (multiple shooting, default) or newton (on the step map)");
+  add_checked(*find_cmd, "--segments", find.segments, integer(L::kSegments),
+              "shooting segments per phase (default 4)");
+  add_checked(*find_cmd, "--warm-start", find.warm_start, choice({"guess", "ivp", "search"}),
+              "guess (the problem's guess), ivp (the paper's IVP route) or search "
+              "(global search); default: guess if there is one, else search");
   find_cmd->add_flag("--all", find.all, "list every period-one gait the search finds");
-  find_cmd->add_option("--seed", find.seed, "seed of the search (reproducible; default 1)");
-  find_cmd->add_option("--cycle-steps", find.cycle_steps, "find a period-K gait (default 1)");
+  add_checked(*find_cmd, "--seed", find.seed,
+              [](const std::string& flag, const std::string& value) {
+                return static_cast<unsigned>(schema::flag_integer(flag, value, L::kSeed));
+              },
+              "seed of the search (reproducible; default 1)");
+  add_checked(*find_cmd, "--cycle-steps", find.cycle_steps, integer(L::kCycleSteps),
+              "find a period-K gait (default 1)");
   find_cmd->add_flag("--json", find.json, "print one JSON object");
 
   SimulateArgs sim;
   auto* sim_cmd = app.add_subcommand("simulate", "simulate steps from a state, with events");
   sim_cmd->add_option("problem", sim.problem, "problem file (JSON)")->required();
-  sim_cmd->add_option("--steps", sim.steps, "number of steps (default 10)");
-  sim_cmd->add_option("--state", sim.state, "initial state x1,x2,... (default guess.state)");
-  sim_cmd->add_option("--out", sim.out, "write the trajectory as CSV: time,step,phase,state");
+  add_checked(*sim_cmd, "--steps", sim.steps, integer(L::kSimulateSteps),
+              "number of steps (default 10, at most 100000)");
+  add_checked(*sim_cmd, "--state", sim.state, text, "initial state x1,x2,... (default guess.state)");
+  add_checked(*sim_cmd, "--out", sim.out, text,
+              "write the walk: FILE.csv (time,step,phase,state) or FILE.json");
   add_set_option(*sim_cmd, sim.sets);
   sim_cmd->add_flag("--json", sim.json, "print the summary as one JSON object");
 
   ContinueArgs cont;
   auto* cont_cmd = app.add_subcommand("continue", "follow a gait as a parameter changes");
   cont_cmd->add_option("problem", cont.problem, "problem file (JSON)")->required();
-  cont_cmd->add_option("--param", cont.param, "parameter to vary, e.g. gamma (or the file's)");
-  cont_cmd->add_option("--from", cont.from, "start value (or the file's)");
-  cont_cmd->add_option("--to", cont.to, "end value (or the file's)");
-  cont_cmd->add_option("--step", cont.step, "first step (default 1e-3)");
-  cont_cmd->add_option("--min-step", cont.min_step, "smallest step (default 1e-7)");
-  cont_cmd->add_option("--max-step", cont.max_step, "largest step (default 2e-2)");
-  cont_cmd->add_option("--method", cont.method, "arclength (default, passes folds) or natural");
-  cont_cmd->add_option("--cycle-steps", cont.cycle_steps, "follow a period-K gait (default 1)");
-  cont_cmd->add_option("--cascade", cont.cascade,
-                       "switch onto period-doubled branches up to this period (default: off)");
-  cont_cmd->add_option("--state", cont.state, "start guess x1,x2,... (default guess.state)");
+  add_checked(*cont_cmd, "--param", cont.param, text, "parameter to vary, e.g. gamma (or the file's)");
+  add_checked(*cont_cmd, "--from", cont.from, number(schema::RealRule{}), "start value (or the file's)");
+  add_checked(*cont_cmd, "--to", cont.to, number(schema::RealRule{}), "end value (or the file's)");
+  add_checked(*cont_cmd, "--step", cont.step, number(L::kContinuationStep), "first step (default 1e-3)");
+  add_checked(*cont_cmd, "--min-step", cont.min_step, number(L::kContinuationStep),
+              "smallest step (default 1e-7)");
+  add_checked(*cont_cmd, "--max-step", cont.max_step, number(L::kContinuationStep),
+              "largest step (default 2e-2)");
+  add_checked(*cont_cmd, "--method", cont.method, choice({"arclength", "natural"}),
+              "arclength (default, passes folds) or natural");
+  add_checked(*cont_cmd, "--cycle-steps", cont.cycle_steps, integer(L::kCycleSteps),
+              "follow a period-K gait (default 1)");
+  add_checked(*cont_cmd, "--cascade", cont.cascade, integer(L::kCycleSteps),
+              "switch onto period-doubled branches up to this period (default: off)");
+  add_checked(*cont_cmd, "--state", cont.state, text, "start guess x1,x2,... (default guess.state)");
   add_set_option(*cont_cmd, cont.sets);
-  cont_cmd->add_option("--out", cont.out, "write the branch points as CSV");
+  add_checked(*cont_cmd, "--out", cont.out, text, "write the branches: FILE.csv or FILE.json");
   cont_cmd->add_flag("--json", cont.json, "print the branches as one JSON object");
 
   bool models_json = false;
@@ -81,21 +139,40 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gaitcycle: error: " << e.what() << " (see gaitcycle --help)\n";
+    std::cerr << "gaitcycle: error: " << one_line(e.what()) << " (see gaitcycle --help)\n";
+    return kExitInvalidInput;
+  } catch (const gaitcycle::InvalidInput& e) {  // a flag's value, checked while parsing
+    std::cerr << "gaitcycle: error: " << one_line(e.what()) << "\n";
     return kExitInvalidInput;
   }
 
+  int code = kExitInvalidInput;
   try {
-    if (*find_cmd) return run_find(find);
-    if (*sim_cmd) return run_simulate(sim);
-    if (*cont_cmd) return run_continue(cont);
-    if (*models_cmd) return run_models(models_json);
+    if (*find_cmd) code = run_find(find);
+    if (*sim_cmd) code = run_simulate(sim);
+    if (*cont_cmd) code = run_continue(cont);
+    if (*models_cmd) code = run_models(models_json);
   } catch (const gaitcycle::InvalidInput& e) {
-    std::cerr << "gaitcycle: error: " << e.what() << "\n";
+    std::cerr << "gaitcycle: error: " << one_line(e.what()) << "\n";
     return kExitInvalidInput;
+  } catch (const Interrupted&) {
+    std::cerr << "gaitcycle: interrupted (" << interrupt_name() << ") before anything was finished; "
+              << "nothing was written\n";
+    return interrupt_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "gaitcycle: internal error: " << e.what() << "\n";
+    std::cerr << "gaitcycle: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
   }
-  return kExitInvalidInput;
+  std::cout.flush();
+  if (!std::cout) {  // e.g. > /dev/full: the result did not arrive
+    std::cerr << "gaitcycle: error: writing standard output failed\n";
+    return kExitInvalidInput;
+  }
+  // A signal that arrived while the last piece of work finished: whatever was written is
+  // whole, and the exit code still says that the run was interrupted.
+  if (interrupted() && (code == kExitOk || code == kExitNoGait)) {
+    std::cerr << "gaitcycle: interrupted (" << interrupt_name() << ")\n";
+    return interrupt_exit_code();
+  }
+  return code;
 }

@@ -196,11 +196,14 @@ nlohmann::ordered_json gaits_json(const Problem& problem, const SearchResult& se
                      {"residual", g.residual},
                      {"feasibility", feasibility_json(*problem.model, g.x, g.period, problem.params,
                                                      problem.integrator)}});
-  return {{"model", problem.model->info().name},
-          {"params", params_json(problem)},
-          {"state_names", problem.model->info().state_names},
-          {"gaits", gaits},
-          {"warm_start", warm_start}};
+  nlohmann::ordered_json j = {{"model", problem.model->info().name},
+                              {"params", params_json(problem)},
+                              {"state_names", problem.model->info().state_names},
+                              {"gaits", gaits},
+                              {"warm_start", warm_start}};
+  if (search.interrupted) j["interrupted"] = true;
+  if (search.time_limit_reached) j["time_limit_reached"] = true;
+  return j;
 }
 
 void print_gaits(std::ostream& out, const Problem& problem, const SearchResult& search) {
@@ -241,6 +244,7 @@ nlohmann::ordered_json walk_json(const Problem& problem, const Eigen::VectorXd& 
       {"step_periods", walk.step_periods},
       {"events", events},
   };
+  if (walk.interrupted) j["interrupted"] = true;
   return j;
 }
 
@@ -257,7 +261,9 @@ void print_walk(std::ostream& out, const Problem& problem, const Eigen::VectorXd
     for (Eigen::Index i = 0; i < e.x_plus.size(); ++i) out << " " << fixed(e.x_plus[i], 8);
     out << "\n";
   }
-  if (walk.completed())
+  if (walk.interrupted)
+    out << walk.message << " (" << fixed(walk.time, 8) << " time units)\n";
+  else if (walk.completed())
     out << "walked " << walk.steps_completed << " steps in " << fixed(walk.time, 8)
         << " time units\n";
   else

@@ -9,7 +9,7 @@ namespace gaitcycle::cli {
 UserGuess user_guess(const Problem& problem, const FindArgs& args) {
   UserGuess guess;
   guess.state = initial_state(problem, args.state);
-  if (!args.state.empty()) {
+  if (args.state) {
     guess.origin = "--state";
     guess.params = problem.params;
   } else {
@@ -17,12 +17,7 @@ UserGuess user_guess(const Problem& problem, const FindArgs& args) {
     guess.params = problem.file_params;
     guess.period = problem.guess_period;
   }
-  if (!args.period.empty()) {
-    const double T = parse_number(args.period, "--period");
-    if (!(T > 0.0))
-      throw InvalidInput("--period " + format_number(T) + ": must be a number > 0 (the step period)");
-    guess.period = T;
-  }
+  if (args.period) guess.period = *args.period;  // checked > 0 with the flag
   return guess;
 }
 

@@ -1,0 +1,36 @@
+#pragma once
+// Internal: a user's value as it appears in a message. Every echo is bounded (a 50 MB
+// string or a 5-million-element array gives a line of about 100 characters, not of 50 MB)
+// and one line (control characters escaped), and no echo recurses (a value nested 100000
+// deep is described, not dumped: nlohmann's dump() recurses and overflows the stack).
+
+#include <cstddef>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+namespace gaitcycle {
+
+/// Characters of a value echoed in a message: enough to recognise it, short enough that
+/// every message stays one readable line.
+inline constexpr std::size_t kEchoLimit = 80;
+
+/// `text` in double quotes, control characters escaped, cut to about kEchoLimit characters
+/// (then followed by its full length), never inside a UTF-8 sequence.
+std::string echo_text(const std::string& text);
+
+/// `text` unquoted, control characters escaped, cut to about `limit` characters (then
+/// ending in "...").
+std::string echo_plain(const std::string& text, std::size_t limit);
+
+/// A file path or other name in a message: unquoted, control characters escaped; a path
+/// longer than 160 characters keeps its last 157 (the file's own name is the telling part).
+std::string echo_path(const std::string& path);
+
+/// Any JSON value: scalars as written, containers as their first kEchoLimit characters
+/// followed by "... (an array of N elements)". Iterative, so depth costs no stack.
+std::string echo_json(const nlohmann::json& value);
+
+/// What kind of JSON value this is, e.g. "an array of 3 elements", "a string".
+std::string json_kind(const nlohmann::json& value);
+
+}  // namespace gaitcycle

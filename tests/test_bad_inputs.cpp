@@ -1,0 +1,277 @@
+// Every bad input answered: a table of hostile problem files, flags, paths and outputs,
+// each with the exit code the README promises and a fragment of the one line that
+// explains it. Every answer is one line on stderr, bounded in length (a 10 MB value is
+// echoed in about 80 characters), with nothing on stdout.
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace gaitcycle::testing {
+namespace {
+
+// What the case needs on disk at {file}: nothing, a file with `content`, a FIFO or a folder.
+enum class Setup { kNone, kFile, kFifo, kDirectory };
+
+struct BadInput {
+  std::string name;      // the test's name
+  Setup setup;           // what {file} is
+  std::function<std::string()> content;  // the file's content (kFile), made when needed
+  std::string args;      // the command line; {file}, {dir} and {p} (simplest.json) substituted
+  int exit_code;         // 1: no gait, 2: invalid input
+  std::string fragment;  // part of the one stderr line
+};
+
+const std::string kGuess = R"("guess": {"state": [0.2, 0.4, -0.2, -0.016], "period": 3.9})";
+
+std::string with_guess(const std::string& more) {
+  return "{\"model\": \"simplest\", " + kGuess + (more.empty() ? "" : ", " + more) + "}";
+}
+
+std::string nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+
+std::string repeated(const std::string& item, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += (i ? "," : "") + item;
+  return out;
+}
+
+// The content is made by `make` when the case runs (each test runs in its own process:
+// a table holding tens of megabytes would be built by every one of them).
+BadInput file_case(std::string name, std::function<std::string()> make, std::string command, int code,
+                   std::string fragment) {
+  return {std::move(name), Setup::kFile, std::move(make), command + " {file}", code, std::move(fragment)};
+}
+BadInput file_case(std::string name, const char* content, std::string command, int code, std::string fragment) {
+  const std::string text = content;
+  return file_case(std::move(name), [text] { return text; }, std::move(command), code, std::move(fragment));
+}
+BadInput file_case(std::string name, const std::string& content, std::string command, int code,
+                   std::string fragment) {
+  return file_case(std::move(name), content.c_str(), std::move(command), code, std::move(fragment));
+}
+
+BadInput flag_case(std::string name, std::string args, int code, std::string fragment) {
+  return {std::move(name), Setup::kNone, nullptr, std::move(args), code, std::move(fragment)};
+}
+
+const std::vector<BadInput>& cases() {
+  static const std::vector<BadInput> table = [] {
+    std::vector<BadInput> t;
+    const auto ten_mb = [] { return std::string(10 << 20, 'x'); };
+    // --- problem files: crashes and unbounded messages -------------------------------
+    t.push_back(file_case("DeepStateIsDescribedNotDumped",
+                          [] { return "{\"model\": \"simplest\", \"guess\": {\"state\": " + nested(100000) + "}}"; },
+                          "find", 2, "guess.state = [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[... (an array of 1 element)"));
+    t.push_back(file_case("DeepDescription",
+                          [] { return "{\"description\": " + nested(100000) + ", \"model\": \"simplest\"}"; }, "find", 2,
+                          "description = [[[["));
+    t.push_back(file_case("DeepParams", [] { return "{\"model\": \"simplest\", \"params\": " + nested(100000) + "}"; },
+                          "find", 2, "params = [[[["));
+    t.push_back(file_case("TenMegabyteModelName", [=] { return "{\"model\": \"" + ten_mb() + "\"}"; }, "find", 2,
+                          "...\" (10485760 characters): must be one of compass, curved, flat or simplest"));
+    t.push_back(file_case("MillionElementState",
+                          [] { return "{\"model\": \"simplest\", \"guess\": {\"state\": [" + repeated("0.1", 1000000) + "]}}"; },
+                          "find", 2, "(an array of 1000000 elements): must be an array of 4 numbers"));
+    t.push_back(file_case("TenMegabyteKey", [=] { return "{\"model\": \"simplest\", \"" + ten_mb() + "\": 1}"; }, "find", 2,
+                          "(10485760 characters): not a known field"));
+    t.push_back(file_case("ControlCharacterInValue", "{\"model\": \"sim\\nplest\"}", "find", 2,
+                          "model = \"sim\\nplest\": must be one of"));
+    // --- problem files: values that hung the integrator ------------------------------
+    t.push_back(file_case("AbsTolBelowDoubleRounding", with_guess(R"("integrator": {"abs_tol": 1e-25})"),
+                          "simulate", 2, "integrator.abs_tol = 1e-25: must be a number in [1e-15, 1)"));
+    t.push_back(file_case("RelTolBelowDoubleRounding", with_guess(R"("integrator": {"rel_tol": 1e-30})"),
+                          "simulate", 2, "integrator.rel_tol = 1e-30: must be a number in [1e-15, 1)"));
+    t.push_back(file_case("OutputDtBelowResolution", with_guess(R"("integrator": {"output_dt": 1e-12})"),
+                          "simulate", 2, "integrator.output_dt = 1e-12: must be a number >= 0"));
+    t.push_back(file_case("ZeroMaxSteps", with_guess(R"("integrator": {"max_steps": 0})"), "simulate", 2,
+                          "integrator.max_steps = 0: must be an integer in [1, 100000000]"));
+    t.push_back(file_case("LegMassAtTheHip", R"({"model": "compass", "params": {"a": 0.9999999}})", "find", 2,
+                          "params.a = 0.9999999: must be a number in [0, 0.99] (compass: foot"));
+    t.push_back(file_case("SearchStartsBeyondLimit", R"({"model": "simplest", "search": {"starts": 100000}})",
+                          "find", 2, "search.starts = 100000: must be an integer in [1, 10000]"));
+    t.push_back(file_case("GlobalEvaluationsBeyondLimit",
+                          R"({"model": "simplest", "search": {"algorithm": "crs2", "global_evaluations": 1e9}})",
+                          "find", 2, "search.global_evaluations = 1e+09: must be an integer in [1, 1000000]"));
+    t.push_back(file_case("ZeroSearchTime", R"({"model": "simplest", "search": {"max_seconds": 0}})", "find", 2,
+                          "search.max_seconds = 0: must be a number > 0"));
+    t.push_back(file_case("NewtonToleranceBelowRounding", with_guess(R"("newton": {"tolerance": 1e-20})"),
+                          "find", 2, "newton.tolerance = 1e-20: must be a number in [1e-15, 1)"));
+    // --- problem files: wrong exit codes before ----------------------------------------
+    t.push_back(file_case("LinearSolverIpoptCannotLoad", with_guess(R"("ipopt": {"linear_solver": "ma27"})"),
+                          "find", 2, "ipopt.linear_solver = \"ma27\": must be an option and value Ipopt can use"));
+    t.push_back(file_case("MinPhaseDurationAboveMax",
+                          with_guess(R"("shooting": {"min_phase_duration": 2, "max_phase_duration": 1})"), "find",
+                          2, "shooting.min_phase_duration = 2: must be <= shooting.max_phase_duration (1)"));
+    t.push_back(file_case("MinPhaseDurationAboveMaxPhaseTime",
+                          with_guess(R"("shooting": {"min_phase_duration": 40})"), "find", 2,
+                          "shooting.min_phase_duration = 40: must be < integrator.max_phase_time (30)"));
+    t.push_back(file_case("NegativeReferencePeriod", with_guess(R"("shooting": {"reference": {"period": -1}})"),
+                          "find", 2, "shooting.reference.period = -1: must be a number > 0"));
+    t.push_back(file_case("IpoptIntegerBeyond32Bits", with_guess(R"("ipopt": {"max_iter": 4294967296})"), "find", 2,
+                          "ipopt.max_iter = 4294967296: must be an integer in [-2147483648, 2147483647]"));
+    t.push_back(file_case("UnknownIpoptOption", with_guess(R"("ipopt": {"tolerance": 1e-9})"), "find", 2,
+                          "ipopt.tolerance = 1e-09: must be an option and value Ipopt accepts"));
+    t.push_back(file_case("IpoptValueOfWrongType", with_guess(R"("ipopt": {"print_level": "five"})"), "find", 2,
+                          "ipopt.print_level = \"five\": must be an option and value Ipopt accepts"));
+    t.push_back(file_case("IpoptValueAnArray", with_guess(R"("ipopt": {"tol": [1]})"), "find", 2,
+                          "ipopt.tol = [1]: must be an integer, a number or a string"));
+    t.push_back(file_case("Unsigned64ReportedAsItself",
+                          with_guess(R"("newton": {"max_iterations": 18446744073709551615})"), "find", 2,
+                          "newton.max_iterations = 18446744073709551615: must be an integer in [1, 1000]"));
+    // --- problem files: silently ignored before ----------------------------------------
+    t.push_back(file_case("DuplicateKey", R"({"model": "simplest", "model": "compass"})", "find", 2,
+                          "model: given twice (each field at most once"));
+    t.push_back(file_case("NestedDuplicateKey", with_guess(R"("shooting": {"reference": {"period": 3, "period": 4}})"),
+                          "find", 2, "shooting.reference.period: given twice"));
+    // --- problem files: types, ranges, relations ---------------------------------------
+    t.push_back(file_case("ModelNotAString", R"({"model": 5})", "find", 2, ": model = 5: must be one of"));
+    t.push_back(file_case("UnknownModel", R"({"model": "hexapod"})", "find", 2, "model = \"hexapod\""));
+    t.push_back(file_case("MissingModel", R"({"params": {}})", "find", 2, "model: missing"));
+    t.push_back(file_case("UnknownField", R"({"model": "simplest", "tolerence": 1})", "find", 2,
+                          "tolerence: not a known field"));
+    t.push_back(file_case("ParameterNotANumber", R"({"model": "simplest", "params": {"gamma": "steep"}})", "find",
+                          2, "params.gamma = \"steep\": must be a finite number"));
+    t.push_back(file_case("UnknownParameter", R"({"model": "simplest", "params": {"beta": 1}})", "find", 2,
+                          "params.beta = 1: must be a parameter of model simplest (accepted: gamma)"));
+    t.push_back(file_case("StateElementNotANumber", R"({"model": "simplest", "guess": {"state": [0.2, 0.4, "x", 0]}})",
+                          "find", 2, "guess.state[2] = \"x\": must be a finite number"));
+    t.push_back(file_case("TrailingComma", R"({"model": "simplest",})", "find", 2, "malformed JSON at line 1"));
+    t.push_back(file_case("EmptyFile", "", "find", 2, "malformed JSON at line 1, column 1"));
+    t.push_back(file_case("NumberBeyondDouble", R"({"model": "simplest", "params": {"gamma": 1e999}})", "find", 2,
+                          "malformed JSON: number overflow"));
+    t.push_back(file_case("DocumentNotAnObject", "[1, 2]", "find", 2, "the file = [1,2]: must be a JSON object"));
+    t.push_back(file_case("SearchLowerWithoutUpper", R"({"model": "simplest", "search": {"lower": [0, 0, 0, 0]}})",
+                          "find", 2, "search.upper: missing"));
+    t.push_back(file_case("SearchBoxUpsideDown",
+                          R"({"model": "simplest", "search": {"lower": [1, 0, 0, 0], "upper": [0, 1, 1, 1]}})", "find",
+                          2, "search.lower[0] = 1: must be < search.upper[0] (0)"));
+    t.push_back(file_case("ContinuationWithoutFrom", with_guess(R"("continuation": {"param": "gamma", "to": 0.01})"),
+                          "continue", 2, "continuation.from: missing"));
+    t.push_back(file_case("ContinuationUnknownParameter",
+                          with_guess(R"("continuation": {"param": "slope", "from": 0.009, "to": 0.01})"), "continue", 2,
+                          "continuation.param = \"slope\": must be one of gamma"));
+    t.push_back(file_case("ContinuationStepsOutOfOrder",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 0.009, "to": 0.01, "min_step": 0.1, "max_step": 0.01})"),
+                          "continue", 2, "continuation.min_step = 0.1: must be <= continuation.max_step (0.01)"));
+    t.push_back(file_case("ContinuationFromOutOfRange",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 2, "to": 0.01})"), "continue", 2,
+                          "continuation.from = 2: must be a number in [-0.78"));
+    t.push_back(file_case("FileCascadeNamedAsTheFilesField",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 0.009, "to": 0.01, "cycle_steps": 2, "cascade": 1})"),
+                          "continue", 2, ": continuation.cascade = 1: must be >= continuation.cycle_steps (2)"));
+    t.push_back(file_case("IvpWithoutEvents", R"({"model": "simplest", "ivp": {"events": 0}})", "find", 2,
+                          "ivp.events = 0: must be an integer in [1, 100000]"));
+    t.push_back(file_case("FlagStepAboveFilesMaxStep",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 0.009, "to": 0.01, "max_step": 0.01})"),
+                          "continue --step 0.05", 2, "--step = 0.05: must be <= continuation.max_step of "));
+    t.push_back(file_case("FlagCycleStepsAboveFilesCascade",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 0.009, "to": 0.01, "cascade": 2})"),
+                          "continue --cycle-steps 4", 2, "--cycle-steps = 4: must be <= continuation.cascade of "));
+    // --- paths ---------------------------------------------------------------------------
+    t.push_back(flag_case("MissingFile", "find {dir}/no_such_problem.json", 2,
+                          "no_such_problem.json: cannot open problem file: No such file or directory"));
+    t.push_back({"DirectoryAsProblem", Setup::kDirectory, nullptr, "find {file}", 2, ": is a directory, not a problem file"});
+    t.push_back({"FifoAsProblem", Setup::kFifo, nullptr, "find {file}", 2, ": is a named pipe (FIFO), not a regular file"});
+    t.push_back(flag_case("DeviceAsProblem", "find /dev/null", 2, "/dev/null: is not a regular file"));
+    t.push_back(file_case("FileBeyond16MiB", [] { return std::string(17 << 20, ' '); }, "find", 2,
+                          ": is 17825792 bytes: a problem file is at most 16 MiB"));
+    // --- flags ---------------------------------------------------------------------------
+    const std::string c = "continue {p} --param gamma --from 0.009 --to 0.0095";
+    t.push_back(flag_case("ZeroStep", c + " --step 0", 2, "--step = 0: must be a number > 0"));
+    t.push_back(flag_case("NegativeStep", c + " --step -0.001", 2, "--step = -0.001: must be a number > 0"));
+    t.push_back(flag_case("NanStep", c + " --step nan", 2, "--step = \"nan\": must be a number > 0"));
+    t.push_back(flag_case("NegativeMaxStep", c + " --max-step -1", 2, "--max-step = -1: must be a number > 0"));
+    t.push_back(flag_case("MinStepAboveMaxStep", c + " --min-step 0.1 --max-step 0.01", 2,
+                          "--min-step = 0.1: must be <= --max-step (0.01)"));
+    t.push_back(flag_case("NanFrom", "continue {p} --param gamma --from nan --to 0.01", 2,
+                          "--from = \"nan\": must be a finite number"));
+    t.push_back(flag_case("FromEqualsTo", "continue {p} --param gamma --from 0.01 --to 0.01", 2,
+                          "--to = 0.01: must be different from --from (0.01)"));
+    t.push_back(flag_case("ZeroCycleSteps", c + " --cycle-steps 0", 2, "--cycle-steps = 0: must be an integer in [1, 64]"));
+    t.push_back(flag_case("CascadeBelowCycleSteps", c + " --cycle-steps 2 --cascade 1", 2,
+                          "--cascade = 1: must be >= --cycle-steps (2)"));
+    t.push_back(flag_case("UnknownParamFlag", "continue {p} --param beta --from 0 --to 1", 2,
+                          "--param = \"beta\": must be one of gamma"));
+    t.push_back(flag_case("NegativeSegments", "find {p} --segments -1", 2, "--segments = -1: must be an integer in [1, 1000]"));
+    t.push_back(flag_case("SeedBeyond32Bits", "find {p} --all --seed 4294967296", 2,
+                          "--seed = 4294967296: must be an integer in [0, 4294967295]"));
+    t.push_back(flag_case("EmptyState", "find {p} --state ''", 2, "--state = \"\": must be 4 comma-separated finite numbers"));
+    t.push_back(flag_case("TrailingCommaInState", "find {p} --state 0.2,0.4,-0.2,-0.016,", 2, "(component 4 is empty)"));
+    t.push_back(flag_case("StateComponentOverflows", "find {p} --state 1e400,0.4,-0.2,-0.016", 2,
+                          "--state component 0 = 1e400: must be a finite number"));
+    t.push_back(flag_case("HugeSimulateSteps", "simulate {p} --steps 1e9", 2,
+                          "--steps = 1e9: must be an integer in [1, 100000]"));
+    t.push_back(flag_case("FlagGivenTwice", "simulate {p} --steps 3 --steps 4", 2, "--steps: At Most 1 required"));
+    t.push_back(flag_case("SetOutOfRange", "find {p} --set gamma=3", 2, "--set gamma = 3: must be a number in"));
+    t.push_back(flag_case("SetGivenTwice", "find {p} --set gamma=0.01 --set gamma=0.02", 2, "--set gamma: given twice"));
+    t.push_back(flag_case("ZeroPeriod", "find {p} --period 0", 2, "--period = 0: must be a number > 0"));
+    t.push_back(flag_case("CycleStepsBeyond64", "find {p} --cycle-steps 65", 2, "--cycle-steps = 65: must be an integer in [1, 64]"));
+    t.push_back(flag_case("LongFlagValueIsCut", "find {p} --solver " + std::string(100000, 'z'), 2,
+                          "...\" (100000 characters): must be one of ipopt or newton"));
+    // --- outputs ---------------------------------------------------------------------------
+    t.push_back(flag_case("OutIntoMissingFolder", "simulate {p} --out /no/such/dir/walk.csv", 2,
+                          "--out = \"/no/such/dir/walk.csv\": its folder \"/no/such/dir\" does not exist"));
+    t.push_back(flag_case("OutWithUnknownExtension", "simulate {p} --out {dir}/walk.txt", 2,
+                          "extension \".txt\": must end in .json (the --json object) or .csv (the table)"));
+    t.push_back(flag_case("OutEmpty", "continue {p} --param gamma --from 0.009 --to 0.01 --out ''", 2,
+                          "--out = \"\": no extension"));
+    t.push_back({"OutIsADirectory", Setup::kDirectory, nullptr, "simulate {p} --out {file}", 2, ": is a directory: give a file name"});
+    t.push_back({"OutIsAFifo", Setup::kFifo, nullptr, "simulate {p} --out {file}", 2, ": exists and is not a regular file"});
+    // --- no gait -----------------------------------------------------------------------------
+    t.push_back(flag_case("FallingGuessIpopt", "find {p} --state 0.2,0.4,-2,0", 1,
+                          "ipopt guess_failed: the guess falls (its step does not complete)"));
+    t.push_back(flag_case("FallingGuessNewton", "find {p} --state 0.2,0.4,-2,0 --solver newton", 1,
+                          "newton guess_failed: the guess falls (its step does not complete)"));
+    return t;
+  }();
+  return table;
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+class BadInputs : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(BadInputs, AnsweredWithOneBoundedLine) {
+  const BadInput& c = cases()[GetParam()];
+  std::string path = temp_path(c.name);
+  // FIFOs and folders are found by the extension-less name; outputs need one.
+  if (c.args.find("--out {file}") != std::string::npos) path += c.setup == Setup::kFifo ? ".csv" : ".json";
+  if (c.setup == Setup::kFile) std::ofstream(path, std::ios::binary) << c.content();
+  if (c.setup == Setup::kFifo) ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  if (c.setup == Setup::kDirectory) ASSERT_EQ(mkdir(path.c_str(), 0700), 0);
+  std::string args = c.args;
+  replace_all(args, "{file}", path);
+  replace_all(args, "{dir}", ::testing::TempDir());
+  replace_all(args, "{p}", problem("simplest.json"));
+  const CliRun r = run(args);
+  if (c.setup == Setup::kDirectory)
+    rmdir(path.c_str());
+  else if (c.setup != Setup::kNone)
+    std::remove(path.c_str());
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err.substr(0, 2000);
+  EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err.substr(0, 2000);
+  // Bounded: the longest message (the file name, a field, an 80-character echo, the
+  // accepted range and its reason) stays well under this.
+  EXPECT_LT(r.err.size(), 500u) << r.err.substr(0, 2000);
+  EXPECT_EQ(r.out, "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInputs, ::testing::Range<std::size_t>(0, cases().size()),
+                         [](const ::testing::TestParamInfo<std::size_t>& info) { return cases()[info.param].name; });
+
+TEST(BadInputs, TheTableHoldsAtLeastSixtyCases) { EXPECT_GE(cases().size(), 60u); }
+
+}  // namespace
+}  // namespace gaitcycle::testing

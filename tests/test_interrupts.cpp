@@ -1,0 +1,128 @@
+// SIGINT and SIGTERM end the long commands cleanly: the work finished is written as a
+// complete, valid file marked incomplete ("interrupted": true in JSON, a final comment
+// line in CSV), and the exit code is 130 (SIGINT) or 143 (SIGTERM).
+
+#include <dirent.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_process.hpp"
+
+namespace gaitcycle::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// A run that is still working when the signal comes: the continuation has 1e5 points of
+// at most 1e-6 to take (tens of seconds), the search 10000 starts, the walk 1e5 steps.
+const char* kLongBranch = R"({"model": "simplest",
+  "guess": {"state": [0.2, 0.4, -0.2, -0.016], "period": 3.9},
+  "continuation": {"param": "gamma", "from": 0.009, "to": 0.3, "max_step": 1e-6, "max_points": 100000}})";
+const char* kLongSearch = R"({"model": "simplest", "search": {"starts": 10000}})";
+const char* kLongWalk = R"({"model": "simplest", "guess": {"state": [0.2, 0.4, -0.2, -0.016]},
+  "integrator": {"output_dt": 0.5}})";
+
+std::string write(const std::string& name, const char* content) {
+  const std::string path = temp_path(name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+// Starts the command, lets it work for `delay`, sends `sig`; returns the exit code.
+int interrupt(const std::vector<std::string>& args, std::chrono::milliseconds delay, int sig,
+              std::string* out = nullptr, std::string* err = nullptr) {
+  const std::string out_file = temp_path("stdout"), err_file = temp_path("stderr");
+  CliProcess process(args, out_file, err_file);
+  EXPECT_TRUE(process.started());
+  std::this_thread::sleep_for(delay);
+  process.signal(sig);
+  const int code = process.wait();
+  if (out) *out = slurp(out_file);
+  if (err) *err = slurp(err_file);
+  std::remove(out_file.c_str());
+  std::remove(err_file.c_str());
+  return code;
+}
+
+std::string last_line(const std::string& text) {
+  const auto end = text.find_last_not_of('\n');
+  const auto begin = text.find_last_of('\n', end);
+  return text.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+}
+
+// Temporary output files left in the test's folder (".NAME.PID.XXXXXX.tmp").
+int temporaries_of(const std::string& name) {
+  int n = 0;
+  DIR* dir = opendir(::testing::TempDir().c_str());
+  if (!dir) return -1;
+  while (const dirent* e = readdir(dir)) {
+    const std::string f = e->d_name;
+    n += f.rfind("." + name, 0) == 0 && f.size() > 4 && f.compare(f.size() - 4, 4, ".tmp") == 0;
+  }
+  closedir(dir);
+  return n;
+}
+
+TEST(Interrupts, ContinueKeepsItsPointsInAValidJsonFile) {
+  const std::string problem = write("branch.json", kLongBranch), out = temp_path("points.json");
+  std::string stdout_text;
+  EXPECT_EQ(interrupt({"continue", problem, "--out", out}, 1500ms, SIGINT, &stdout_text), 130);
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_EQ(j["branches"][0]["status"], "interrupted");
+  EXPECT_GT(j["branches"][0]["points"].size(), 1u);
+  EXPECT_NE(stdout_text.find("period-1 branch: interrupted: interrupted at gamma = "), std::string::npos)
+      << stdout_text;
+}
+
+TEST(Interrupts, ContinueKeepsItsPointsInACsvFileEndingInAComment) {
+  const std::string problem = write("branch.json", kLongBranch), out = temp_path("points.csv");
+  EXPECT_EQ(interrupt({"continue", problem, "--out", out}, 1500ms, SIGTERM), 143);
+  const std::string csv = slurp(out);
+  EXPECT_EQ(csv.rfind("branch,cycle_steps,gamma,", 0), 0u);
+  EXPECT_EQ(last_line(csv).rfind("# interrupted (SIGTERM)", 0), 0u) << last_line(csv);
+  EXPECT_GT(lines(csv), 3);
+}
+
+TEST(Interrupts, FindAllPrintsTheGaitsFoundMarked) {
+  const std::string problem = write("search.json", kLongSearch);
+  std::string out;
+  EXPECT_EQ(interrupt({"find", problem, "--all", "--json"}, 1500ms, SIGINT, &out), 130);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_TRUE(j["gaits"].is_array());
+  EXPECT_NE(j["warm_start"]["message"].get<std::string>().find("interrupted: "), std::string::npos);
+}
+
+TEST(Interrupts, SimulateWritesTheStepsTaken) {
+  const std::string problem = write("walk.json", kLongWalk), csv = temp_path("walk.csv"),
+                    json = temp_path("walk_out.json");
+  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", csv}, 1000ms, SIGINT), 130);
+  const std::string text = slurp(csv);
+  EXPECT_EQ(text.rfind("time,step,phase,theta_st", 0), 0u);
+  EXPECT_EQ(last_line(text).rfind("# interrupted (SIGINT): interrupted after ", 0), 0u) << last_line(text);
+  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", json}, 1000ms, SIGTERM), 143);
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_GT(j["steps_completed"].get<int>(), 0);
+  EXPECT_LT(j["steps_completed"].get<int>(), 100000);
+  EXPECT_EQ(j["trajectory"]["rows"].back()[1].get<int>() + 1, j["steps_completed"].get<int>())
+      << "the last row belongs to the last complete step";
+}
+
+TEST(Interrupts, ASecondSignalEndsAtOnceAndLeavesNoTemporary) {
+  const std::string problem = write("walk.json", kLongWalk), out = temp_path("twice.json");
+  const std::string out_file = temp_path("stdout"), err_file = temp_path("stderr");
+  CliProcess process({"simulate", problem, "--steps", "100000", "--out", out}, out_file, err_file);
+  std::this_thread::sleep_for(500ms);
+  process.signal(SIGINT);
+  process.signal(SIGINT);
+  EXPECT_EQ(process.wait(), 130);
+  EXPECT_EQ(temporaries_of(out.substr(out.find_last_of('/') + 1)), 0);
+}
+
+}  // namespace
+}  // namespace gaitcycle::testing
