@@ -49,6 +49,7 @@ find_package(nlohmann_json 3 REQUIRED)       # private, header-only: problem fil
 find_package(NLopt REQUIRED)                 # private
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # private
+find_package(Threads REQUIRED)               # private: the basin's worker threads
 
 # Core library: model-agnostic (hybrid model interface, simulation, step map, solvers).
 add_library(gaitcycle
@@ -62,6 +63,7 @@ add_library(gaitcycle
   src/simulation.cpp
   src/stability.cpp
   src/newton.cpp
+  src/input_file.cpp
   src/problem.cpp
   src/continuation_steps.cpp
   src/multiple_shooting_problem.cpp
@@ -73,6 +75,8 @@ add_library(gaitcycle
   src/cascade.cpp
   src/guess_check.cpp
   src/feasibility.cpp
+  src/work_pool.cpp
+  src/basin.cpp
 )
 add_library(gaitcycle::gaitcycle ALIAS gaitcycle)
 target_compile_features(gaitcycle PUBLIC cxx_std_17)
@@ -85,7 +89,7 @@ target_include_directories(gaitcycle
 target_link_libraries(gaitcycle
   PUBLIC Eigen3::Eigen
   PRIVATE $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-          PkgConfig::IPOPT NLopt::nlopt)
+          PkgConfig::IPOPT NLopt::nlopt Threads::Threads)
 gaitcycle_set_warnings(gaitcycle)
 
 # The walkers that ship with gaitcycle, built on the public interface only. Their registry
@@ -114,8 +118,7 @@ if(GAITCYCLE_BUILD_CLI)
   add_executable(gaitcycle_cli
     src/cli/main.cpp
     src/cli/cli_common.cpp
-    src/cli/interrupt.cpp
-    src/cli/output_file.cpp
+    src/cli/output_path.cpp
     src/cli/report.cpp
     src/cli/find_command.cpp
     src/cli/find_cycle.cpp
@@ -124,6 +127,30 @@ if(GAITCYCLE_BUILD_CLI)
     src/cli/simulate_command.cpp
     src/cli/models_command.cpp
     src/cli/continue_command.cpp
+    src/cli/plot_command.cpp
+    src/cli/plot_files.cpp
+    src/cli/gnuplot_runner.cpp
+    src/cli/plot_text.cpp
+    src/cli/plot_table.cpp
+    src/cli/drawn_gait.cpp
+    src/cli/walk_table.cpp
+    src/cli/walker_poses.cpp
+    src/cli/branch_file.cpp
+    src/cli/basin_file.cpp
+    src/cli/plot_angles.cpp
+    src/cli/plot_phase.cpp
+    src/cli/plot_multipliers.cpp
+    src/cli/plot_branch.cpp
+    src/cli/plot_walk.cpp
+    src/cli/plot_basin.cpp
+    src/cli/default_gait.cpp
+    src/cli/stop_signal.cpp
+    src/cli/progress_reporter.cpp
+    src/cli/atomic_file_writer.cpp
+    src/cli/basin_flags.cpp
+    src/cli/basin_csv.cpp
+    src/cli/basin_command.cpp
+    src/cli/basin_merge_command.cpp
   )
   set_target_properties(gaitcycle_cli PROPERTIES OUTPUT_NAME gaitcycle)
   target_include_directories(gaitcycle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -106,6 +106,8 @@ inline constexpr schema::IntRule kSimulateSteps =
     integers(1, 100000, "1e5 steps take a few seconds");
 // --out of a walk keeps every row in memory: ~130 bytes of CSV each.
 inline constexpr long kMaxTrajectoryRows = 2000000;
+// A picture of more steps than this is a blur of curves (and a GIF of minutes).
+inline constexpr schema::IntRule kPlotSteps = integers(1, 200, "steps drawn in one picture");
 inline constexpr schema::RealRule kPeriodFlag = above(0.0, "a step period");
 
 }  // namespace gaitcycle::limits

@@ -1,17 +1,12 @@
 #include "gaitcycle/problem.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "continuation_steps.hpp"
 #include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "input_file.hpp"
 #include "limits.hpp"
 #include "schema.hpp"
 
@@ -24,7 +19,7 @@ using schema::RealRule;
 
 // Problem files are a few kB (the shipped ones under 2 kB); this bounds the memory and
 // time a mistaken path (a log, a data set) can cost before it is rejected.
-constexpr off_t kMaxProblemFileBytes = 16 << 20;
+constexpr std::int64_t kMaxProblemFileBytes = 16 << 20;
 
 // The state's names, for "must be an array of 4 numbers (theta_st, phi, ...)".
 std::string state_names(const ModelInfo& info) {
@@ -280,36 +275,8 @@ Problem parse_problem(const std::string& json_text, const std::string& source,
 
 Problem load_problem_file(const std::string& path, const ModelRegistry& registry,
                           const ParameterOverrides& overrides) {
-  const std::string name = echo_path(path);
-  // Non-blocking, so that a named pipe is seen for what it is instead of waiting forever
-  // for a writer; a regular file reads the same either way.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InvalidInput(name + ": cannot open problem file: " + std::strerror(errno));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw InvalidInput(name + ": cannot read problem file: " + std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw InvalidInput(name + ": is a directory, not a problem file (JSON)");
-  if (S_ISFIFO(st.st_mode))
-    throw InvalidInput(name + ": is a named pipe (FIFO), not a regular file: a problem file is "
-                       "read whole, from a file");
-  if (!S_ISREG(st.st_mode))
-    throw InvalidInput(name + ": is not a regular file (a device or socket): give a problem file (JSON)");
-  if (st.st_size > kMaxProblemFileBytes)
-    throw InvalidInput(name + ": is " + std::to_string(st.st_size) +
-                       " bytes: a problem file is at most 16 MiB (the shipped ones are under 2 kB)");
-  std::string text(static_cast<std::size_t>(st.st_size), '\0');
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t got = ::read(fd, &text[done], text.size() - done);
-    if (got < 0 && errno == EINTR) continue;
-    if (got < 0) throw InvalidInput(name + ": cannot read problem file: " + std::strerror(errno));
-    if (got == 0) break;  // shrank while being read: parse what is there
-    done += static_cast<std::size_t>(got);
-  }
-  text.resize(done);
+  // Problem files are a few kB (the shipped ones under 2 kB): 16 MiB bounds a mistake.
+  const std::string text = read_input_file(path, "problem file", kMaxProblemFileBytes);
   return parse_problem(text, path, registry, overrides);
 }
 

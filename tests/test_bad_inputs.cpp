@@ -99,7 +99,7 @@ const std::vector<BadInput>& cases() {
                           "find", 2, "search.starts = 100000: must be an integer in [1, 10000]"));
     t.push_back(file_case("GlobalEvaluationsBeyondLimit",
                           R"({"model": "simplest", "search": {"algorithm": "crs2", "global_evaluations": 1e9}})",
-                          "find", 2, "search.global_evaluations = 1e+09: must be an integer in [1, 1000000]"));
+                          "find", 2, "search.global_evaluations = 1000000000: must be an integer in [1, 1000000]"));
     t.push_back(file_case("ZeroSearchTime", R"({"model": "simplest", "search": {"max_seconds": 0}})", "find", 2,
                           "search.max_seconds = 0: must be a number > 0"));
     t.push_back(file_case("NewtonToleranceBelowRounding", with_guess(R"("newton": {"tolerance": 1e-20})"),
@@ -177,7 +177,7 @@ const std::vector<BadInput>& cases() {
                           "continue --cycle-steps 4", 2, "--cycle-steps = 4: must be <= continuation.cascade of "));
     // --- paths ---------------------------------------------------------------------------
     t.push_back(flag_case("MissingFile", "find {dir}/no_such_problem.json", 2,
-                          "no_such_problem.json: cannot open problem file: No such file or directory"));
+                          "no_such_problem.json: cannot open this problem file (No such file or directory)"));
     t.push_back({"DirectoryAsProblem", Setup::kDirectory, nullptr, "find {file}", 2, ": is a directory, not a problem file"});
     t.push_back({"FifoAsProblem", Setup::kFifo, nullptr, "find {file}", 2, ": is a named pipe (FIFO), not a regular file"});
     t.push_back(flag_case("DeviceAsProblem", "find /dev/null", 2, "/dev/null: is not a regular file"));
@@ -248,8 +248,12 @@ TEST_P(BadInputs, AnsweredWithOneBoundedLine) {
   // FIFOs and folders are found by the extension-less name; outputs need one.
   if (c.args.find("--out {file}") != std::string::npos) path += c.setup == Setup::kFifo ? ".csv" : ".json";
   if (c.setup == Setup::kFile) std::ofstream(path, std::ios::binary) << c.content();
-  if (c.setup == Setup::kFifo) ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
-  if (c.setup == Setup::kDirectory) ASSERT_EQ(mkdir(path.c_str(), 0700), 0);
+  if (c.setup == Setup::kFifo) {
+    ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+  }
+  if (c.setup == Setup::kDirectory) {
+    ASSERT_EQ(mkdir(path.c_str(), 0700), 0);
+  }
   std::string args = c.args;
   replace_all(args, "{file}", path);
   replace_all(args, "{dir}", ::testing::TempDir());

@@ -186,7 +186,7 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   const std::string unknown = temp_path("unknown.json");
   std::ofstream(unknown) << R"({"model": "hexapod"})";
   const std::string p = problem("simplest.json");
-  expect_error("find /no/such/file.json", 2, "/no/such/file.json: cannot open problem file");
+  expect_error("find /no/such/file.json", 2, "/no/such/file.json: cannot open this problem file (No such file or directory)");
   expect_error("find " + bad, 2, "malformed JSON");
   expect_error("find " + unknown, 2, "model = \"hexapod\": must be one of compass, curved, flat or simplest");
   expect_error("find " + p + " --set beta=1", 2, "--set beta = 1: must be a parameter of model simplest");

@@ -61,7 +61,7 @@ TEST(ProblemFile, OptionsAreRead) {
 }
 
 TEST(ProblemFile, BadInputNamesTheProblem) {
-  EXPECT_MESSAGE_HAS(error_of("{\"model\": \"simplest\""), "malformed JSON at line 1, column 20");
+  EXPECT_MESSAGE_HAS(error_of("{\"model\": \"simplest\""), "malformed JSON at line 1, column 21");
   EXPECT_MESSAGE_HAS(error_of("[1, 2]"), "the file = [1,2]: must be a JSON object");
   EXPECT_MESSAGE_HAS(error_of("{}"), "model: missing (accepted: one of compass, curved, flat or simplest)");
   EXPECT_MESSAGE_HAS(error_of(R"({"model": "biped9"})"),

@@ -7,7 +7,8 @@
 
 #include "gaitcycle/model_registry.hpp"
 #include "gaitcycle/problem.hpp"
-#include "output_file.hpp"
+#include "atomic_file_writer.hpp"
+#include "output_path.hpp"
 
 namespace gaitcycle::cli {
 
@@ -16,7 +17,7 @@ enum ExitCode : int {
   kExitNoGait = 1,        ///< the solver did not converge, or the guess falls
   kExitInvalidInput = 2,  ///< bad flag, file, field or value
   kExitInternal = 3,      ///< a bug: please report it
-  // 130 and 143 (interrupted by SIGINT, SIGTERM): interrupt.hpp
+  // 130 and 143 (interrupted by SIGINT, SIGTERM): stop_signal.hpp
 };
 
 /// The registry the CLI resolves model names with (the built-in walkers).

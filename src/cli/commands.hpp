@@ -21,6 +21,7 @@ struct FindArgs {
   std::optional<unsigned> seed;    ///< unset: the problem file's (default 1)
   int cycle_steps = 1;             ///< find a period-K gait
   bool json = false;
+  std::string plot;  ///< --plot DIR: the gait's pictures
 };
 int run_find(const FindArgs& args);
 
@@ -46,9 +47,41 @@ struct ContinueArgs {
   std::optional<int> cascade;       ///< follow period doublings up to this many steps per cycle
   std::optional<std::string> out;
   bool json = false;
+  std::string plot;  ///< --plot DIR: the branch pictures
 };
 int run_continue(const ContinueArgs& args);
 
 int run_models(bool json);
+
+struct PlotArgs {  ///< `gaitcycle plot KIND INPUT --out FILE`
+  std::string kind, input, out;
+  std::vector<std::string> sets;
+  std::optional<std::string> state;
+  std::string solver;  ///< "" (ipopt), "ipopt" or "newton"
+  std::optional<int> steps;  ///< none: the kind's default
+  std::string fixed_point;  ///< basin: "x,y"
+};
+int run_plot(const PlotArgs& args);
+
+struct BasinArgs {  ///< strings are parsed strictly by run_basin (basin_flags.hpp)
+  std::string problem;
+  std::vector<std::string> sets;
+  std::vector<std::string> grids;  ///< exactly two `NAME=LO:HI:N`
+  std::vector<std::string> fixes;  ///< `NAME=VALUE`
+  std::string steps = "30";
+  std::string tolerance = "1e-6";
+  std::string threads;  ///< empty: every core this process may run on
+  std::string shard;    ///< empty: the whole grid
+  std::string out;
+  bool json = false;
+  bool quiet = false;
+};
+int run_basin(const BasinArgs& args);
+
+struct BasinMergeArgs {
+  std::vector<std::string> parts;
+  std::string out;
+};
+int run_basin_merge(const BasinMergeArgs& args);
 
 }  // namespace gaitcycle::cli

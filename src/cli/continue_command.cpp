@@ -7,14 +7,15 @@
 #include "continuation_steps.hpp"
 #include "echo.hpp"
 #include "format.hpp"
-#include "interrupt.hpp"
 #include "schema.hpp"
 #include "gaitcycle/cascade.hpp"
 #include "gaitcycle/continuation.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
+#include "plot_sets.hpp"
 #include "report.hpp"
+#include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -104,8 +105,11 @@ GivenStep given(const std::optional<double>& flag, const char* flag_name,
 }  // namespace
 
 int run_continue(const ContinueArgs& flags) {
+  // Ctrl-C ends the continuation with the points finished, written whole and marked.
+  StopOnSignal stop_on_signal;
   // Checked before any work; meaningful only with --out.
   const OutputFormat format = flags.out ? check_output_path(*flags.out) : OutputFormat::kJson;
+  if (!flags.plot.empty()) prepare_plot_directory(flags.plot);
   Problem problem = load_problem_file(flags.problem, cli_registry(), parse_overrides(flags.sets));
   const ModelInfo& info = problem.model->info();
   const std::string file = echo_path(problem.source);
@@ -149,7 +153,7 @@ int run_continue(const ContinueArgs& flags) {
     schema::reject("--cycle-steps", std::to_string(options.cycle_steps),
                    "<= continuation.cascade of " + file + " (" + std::to_string(cascade) + ")");
   }
-  options.should_stop = stop_request();
+  options.should_stop = StopOnSignal::stop_request();
   options.validate();
   problem.params[index] = options.from;
 
@@ -159,7 +163,7 @@ int run_continue(const ContinueArgs& flags) {
     guess = initial_state(problem, flags.state);
   } else {
     SearchOptions search = problem.search;
-    search.should_stop = stop_request();
+    search.should_stop = StopOnSignal::stop_request();
     const SearchResult s = find_all_gaits(*problem.model, problem.params, search,
                                           problem.shooting, problem.integrator);
     throw_if_interrupted();  // no branch was started: nothing to keep
@@ -190,18 +194,20 @@ int run_continue(const ContinueArgs& flags) {
     return kExitNoGait;
   }
   // Interrupted: the points finished are written whole, and marked.
-  bool stopped = interrupted();
+  bool stopped = StopOnSignal::requested();
   for (const CascadeBranch& b : branches) stopped = stopped || b.result.status == ContinuationStatus::kInterrupted;
   nlohmann::ordered_json result = branches_json(problem, branches, options.parameter);
   if (stopped) result["interrupted"] = true;
+  if (!flags.plot.empty()) write_branch_pictures(result, problem.source, flags.plot);
   if (flags.out) {
     std::string content = format == OutputFormat::kJson ? result.dump(2) + "\n"
                                                          : branches_csv(problem, branches, options.parameter);
     if (stopped && format == OutputFormat::kCsv)
-      content += std::string("# interrupted (") + interrupt_name() + "): the branches above end where it stopped\n";
-    write_output_file(*flags.out, content);
+      content += std::string("# interrupted (") + StopOnSignal::signal_name() +
+                 "): the branches above end where it stopped\n";
+    write_file_atomically(*flags.out, content);
   }
-  const int code = stopped ? interrupt_exit_code() : kExitOk;
+  const int code = stopped ? StopOnSignal::exit_code() : kExitOk;
   if (flags.json) {
     std::cout << result.dump(2) << "\n";
     return code;

@@ -11,11 +11,13 @@
 #include "gaitcycle/stability.hpp"
 #include "gaitcycle/warm_start.hpp"
 #include "gaitcycle/guess_check.hpp"
+#include "drawn_gait.hpp"
 #include "echo.hpp"
 #include "find_cycle.hpp"
-#include "interrupt.hpp"
+#include "plot_sets.hpp"
 #include "report.hpp"
 #include "solvers.hpp"
+#include "stop_signal.hpp"
 #include "user_guess.hpp"
 
 namespace gaitcycle::cli {
@@ -72,6 +74,8 @@ int report_gait(const Problem& problem, const FoundGait& gait, const Stability& 
                 const FindArgs& args, const nlohmann::ordered_json& extra, const std::string& note,
                 const std::string& trailer) {
   throw_if_interrupted();  // all or nothing: a single gait is not written half-way
+  // Pictures first: a failure then prints nothing.
+  if (!args.plot.empty()) write_gait_pictures(drawn_gait(problem, gait, stability), args.plot);
   if (args.json) {
     auto j = gait_json(problem, gait, stability);
     j.update(extra);
@@ -92,7 +96,7 @@ int find_cycle(Problem& problem, const FindArgs& args) {
   problem.model = cycle;
   const CycleAnswer answer = find_period_k(problem, *cycle, base, guess, args);
   if (!answer.ok) return no_gait(problem, answer.failure);
-  const Stability stability = analyze_stability(*cycle, answer.gait.x, problem.params, answer.gait.dP_dx);
+  const Stability stability = analyze_stability_on_section(answer.gait.dP_dx, answer.gait.section_basis);
   auto extra = cycle_json(*cycle, answer.gait.x, problem.params, problem.integrator);
   extra["model"] = base->info().name;
   return report_gait(problem, answer.gait, stability, args, extra, answer.note,
@@ -102,8 +106,10 @@ int find_cycle(Problem& problem, const FindArgs& args) {
 }
 
 int find_by_search(const Problem& problem, const FindArgs& args) {
+  // Ctrl-C ends the search with the gaits verified so far: --all lists them, marked.
+  StopOnSignal stop_on_signal;
   SearchOptions options = problem.search;
-  options.should_stop = stop_request();
+  options.should_stop = StopOnSignal::stop_request();
   const SearchResult search =
       find_all_gaits(*problem.model, problem.params, options, problem.shooting, problem.integrator);
   nlohmann::ordered_json warm = {{"name", "search"}};
@@ -116,7 +122,7 @@ int find_by_search(const Problem& problem, const FindArgs& args) {
       std::cout << gaits_json(problem, search, warm).dump(2) << "\n";
     else
       print_gaits(std::cout, problem, search);
-    return interrupt_exit_code();
+    return StopOnSignal::exit_code();
   }
   if (search.gaits.empty()) return no_gait(problem, search.message);
   if (args.all) {
@@ -149,7 +155,7 @@ int find_by_ivp(const Problem& problem, const FindArgs& args) {
   square.shooting.anchor_to_guess = false;
   const FoundGait gait = solve_with(args.solver, square, ivp.state, ivp.period);
   if (!gait.converged) return no_gait(problem, gait.solver + " " + gait.status + ": " + gait.message);
-  const Stability stability = analyze_stability(model, gait.x, problem.params, gait.dP_dx);
+  const Stability stability = analyze_stability_on_section(gait.dP_dx, gait.section_basis);
   return report_gait(problem, gait, stability, args, {{"warm_start", warm}}, "",
                      "warm start: " + ivp.message);
 }
@@ -159,7 +165,7 @@ int find_from_guess(const Problem& problem, const FindArgs& args) {
   const UserGuess guess = user_guess(problem, args);
   const FoundGait gait = solve_with(args.solver, problem, guess.state, guess.period);
   if (!gait.converged) return no_gait(problem, gait.solver + " " + gait.status + ": " + gait.message);
-  const Stability stability = analyze_stability(model, gait.x, problem.params, gait.dP_dx);
+  const Stability stability = analyze_stability_on_section(gait.dP_dx, gait.section_basis);
   const GuessComparison check = compare_with_guess(model, guess.state, gait.x, gait.period,
                                                    problem.params, guess.period, problem.integrator);
   nlohmann::ordered_json warm = {{"name", "guess"},
@@ -186,6 +192,10 @@ int run_find(const FindArgs& args) {
   if (args.cycle_steps > 1 && (warm_start != "guess" || args.all))
     throw InvalidInput("--cycle-steps needs a guess (guess.state or --state): the search and "
                        "the ivp route give period-one gaits");
+  if (!args.plot.empty()) {
+    if (args.all) throw InvalidInput("--plot draws one gait; --all lists several (drop one of them)");
+    prepare_plot_directory(args.plot);
+  }
   if (args.cycle_steps > 1) return find_cycle(problem, args);
   if (warm_start == "search") return find_by_search(problem, args);
   if (warm_start == "ivp") return find_by_ivp(problem, args);

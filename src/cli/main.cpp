@@ -6,7 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
-#include "interrupt.hpp"
+#include "stop_signal.hpp"
 #include "limits.hpp"
 #include "schema.hpp"
 
@@ -26,9 +26,9 @@ void add_set_option(CLI::App& command, std::vector<std::string>& sets) {
 // turn 4294967296 into 0 for an unsigned, or let "nan" through for a double. Given twice,
 // a flag is an error (which one was meant?).
 template <class T, class Parse>
-void add_checked(CLI::App& command, const std::string& name, T& target, Parse parse,
-                 const std::string& help) {
-  command
+CLI::Option* add_checked(CLI::App& command, const std::string& name, T& target, Parse parse,
+                         const std::string& help) {
+  return command
       .add_option_function<std::string>(
           name, [&target, parse, name](const std::string& text) { target = parse(name, text); }, help)
       ->multi_option_policy(CLI::MultiOptionPolicy::Throw);
@@ -65,7 +65,6 @@ std::string one_line(std::string message) {
 int main(int argc, char** argv) {
   using namespace gaitcycle::cli;
   namespace L = gaitcycle::limits;
-  install_interrupt_handlers();
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
   app.require_subcommand(1);
 
@@ -94,6 +93,7 @@ int main(int argc, char** argv) {
   add_checked(*find_cmd, "--cycle-steps", find.cycle_steps, integer(L::kCycleSteps),
               "find a period-K gait (default 1)");
   find_cmd->add_flag("--json", find.json, "print one JSON object");
+  find_cmd->add_option("--plot", find.plot, "write the gait's pictures into this folder");
 
   SimulateArgs sim;
   auto* sim_cmd = app.add_subcommand("simulate", "simulate steps from a state, with events");
@@ -127,6 +127,46 @@ int main(int argc, char** argv) {
   add_set_option(*cont_cmd, cont.sets);
   add_checked(*cont_cmd, "--out", cont.out, text, "write the branches: FILE.csv or FILE.json");
   cont_cmd->add_flag("--json", cont.json, "print the branches as one JSON object");
+  cont_cmd->add_option("--plot", cont.plot, "write the branch pictures into this folder");
+
+  PlotArgs plot;
+  auto* plot_cmd = app.add_subcommand("plot", "draw a picture with gnuplot (data and script beside it)");
+  plot_cmd->add_option("kind", plot.kind, "angles, phase, multipliers, branch, walk or basin")->required();
+  plot_cmd->add_option("input", plot.input,
+                       "problem file (angles, phase, walk, multipliers), continue JSON (branch, "
+                       "multipliers) or basin CSV (basin)")->required();
+  add_checked(*plot_cmd, "--out", plot.out, text, "the image: .png, .svg, .pdf (.gif: walk animated)")
+      ->required();
+  add_checked(*plot_cmd, "--steps", plot.steps, integer(L::kPlotSteps), "steps drawn (angles 3, phase 1, walk 4)");
+  add_set_option(*plot_cmd, plot.sets);
+  add_checked(*plot_cmd, "--state", plot.state, text, "guess x1,x2,... (overrides guess.state)");
+  add_checked(*plot_cmd, "--solver", plot.solver, choice({"ipopt", "newton"}), "ipopt (default) or newton, as in find");
+  add_checked(*plot_cmd, "--fixed-point", plot.fixed_point, text, "basin: the fixed point x,y to mark");
+
+  BasinArgs basin;
+  auto* basin_cmd = app.add_subcommand("basin", "which start states walk into the gait (a grid)");
+  basin_cmd->add_option("problem", basin.problem, "problem file (JSON); the gait as `find` finds it")
+      ->required();
+  basin_cmd->add_option("--grid", basin.grids, "grid axis NAME=LO:HI:N (exactly two; the first varies fastest)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  basin_cmd->add_option("--fix", basin.fixes, "set a free coordinate: NAME=VALUE (default: the gait's)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  basin_cmd->add_option("--steps", basin.steps, "most steps walked from each start (default 30)");
+  basin_cmd->add_option("--tolerance", basin.tolerance,
+                        "converged: max-norm distance to the fixed point below this (default 1e-6)");
+  basin_cmd->add_option("--threads", basin.threads, "worker threads (default: every available core)");
+  basin_cmd->add_option("--shard", basin.shard, "compute part I of N: the points i with i mod N = I");
+  basin_cmd->add_option("--out", basin.out, "CSV file of the rows (required)");
+  add_set_option(*basin_cmd, basin.sets);
+  basin_cmd->add_flag("--json", basin.json, "print the summary as one JSON object");
+  basin_cmd->add_flag("--quiet", basin.quiet, "no progress on stderr");
+
+  BasinMergeArgs merge;
+  auto* merge_cmd = app.add_subcommand("basin-merge", "join the parts of a sharded basin into one file");
+  merge_cmd->add_option("parts", merge.parts, "the part files, one per shard (any order)")->required();
+  merge_cmd->add_option("--out", merge.out, "merged CSV file (required)");
 
   bool models_json = false;
   auto* models_cmd = app.add_subcommand("models", "list the walker models and their parameters");
@@ -152,13 +192,16 @@ int main(int argc, char** argv) {
     if (*sim_cmd) code = run_simulate(sim);
     if (*cont_cmd) code = run_continue(cont);
     if (*models_cmd) code = run_models(models_json);
+    if (*plot_cmd) code = run_plot(plot);
+    if (*basin_cmd) code = run_basin(basin);
+    if (*merge_cmd) code = run_basin_merge(merge);
   } catch (const gaitcycle::InvalidInput& e) {
     std::cerr << "gaitcycle: error: " << one_line(e.what()) << "\n";
     return kExitInvalidInput;
   } catch (const Interrupted&) {
-    std::cerr << "gaitcycle: interrupted (" << interrupt_name() << ") before anything was finished; "
-              << "nothing was written\n";
-    return interrupt_exit_code();
+    std::cerr << "gaitcycle: interrupted (" << StopOnSignal::signal_name()
+              << ") before anything was finished; nothing was written\n";
+    return StopOnSignal::exit_code();
   } catch (const std::exception& e) {
     std::cerr << "gaitcycle: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
@@ -170,9 +213,9 @@ int main(int argc, char** argv) {
   }
   // A signal that arrived while the last piece of work finished: whatever was written is
   // whole, and the exit code still says that the run was interrupted.
-  if (interrupted() && (code == kExitOk || code == kExitNoGait)) {
-    std::cerr << "gaitcycle: interrupted (" << interrupt_name() << ")\n";
-    return interrupt_exit_code();
+  if (StopOnSignal::requested() && (code == kExitOk || code == kExitNoGait)) {
+    std::cerr << "gaitcycle: interrupted (" << StopOnSignal::signal_name() << ")\n";
+    return StopOnSignal::exit_code();
   }
   return code;
 }

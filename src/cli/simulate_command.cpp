@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -7,9 +10,9 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/simulation.hpp"
-#include "interrupt.hpp"
 #include "limits.hpp"
 #include "report.hpp"
+#include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -20,19 +23,24 @@ std::string trajectory_csv(const std::vector<std::string>& columns,
   csv.precision(17);
   for (std::size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << columns[c];
   csv << "\n";
-  for (const auto& row : rows) {
+  for (const auto& row : rows) {  // a coordinate the phase lacks is empty
     csv << row[0] << "," << static_cast<int>(row[1]) << "," << static_cast<int>(row[2]);
-    for (std::size_t c = 3; c < row.size(); ++c) csv << "," << row[c];
+    for (std::size_t c = 3; c < row.size(); ++c) {
+      csv << ",";
+      if (!std::isnan(row[c])) csv << row[c];
+    }
     csv << "\n";
   }
   // Marked, so that an interrupted walk is never mistaken for a whole one.
-  if (walk.interrupted) csv << "# interrupted (" << interrupt_name() << "): " << walk.message << "\n";
+  if (walk.interrupted) csv << "# interrupted (" << StopOnSignal::signal_name() << "): " << walk.message << "\n";
   return csv.str();
 }
 
 }  // namespace
 
 int run_simulate(const SimulateArgs& args) {
+  // Ctrl-C ends the walk after the step it is taking; the steps taken are written, marked.
+  StopOnSignal stop_on_signal;
   // Checked before any work; meaningful only with --out.
   const OutputFormat format = args.out ? check_output_path(*args.out) : OutputFormat::kJson;
   const Problem problem =
@@ -40,8 +48,22 @@ int run_simulate(const SimulateArgs& args) {
   const Eigen::VectorXd x0 = initial_state(problem, args.state);
   const ModelInfo& info = problem.model->info();
 
+  // Columns: every state name of every phase (the section's first); a phase without a
+  // coordinate (a locked knee's shank) leaves it empty (CSV) or null (JSON).
   std::vector<std::string> columns = {"time", "step", "phase"};
-  columns.insert(columns.end(), info.state_names.begin(), info.state_names.end());
+  auto column_of = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it != columns.end()) return static_cast<int>(it - columns.begin());
+    columns.push_back(name);
+    return static_cast<int>(columns.size()) - 1;
+  };
+  for (const auto& name : info.state_names) column_of(name);
+  std::vector<std::vector<int>> phase_columns;
+  for (int k = 0; k < info.phase_count(); ++k) {
+    phase_columns.emplace_back();
+    for (const auto& name : info.phase_names_of_state(k)) phase_columns.back().push_back(column_of(name));
+  }
+  const double missing = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<double>> rows;
   const TrajectoryRecorder recorder = [&](const TrajectorySample& s) {
     if (static_cast<long>(rows.size()) == limits::kMaxTrajectoryRows)
@@ -49,26 +71,35 @@ int run_simulate(const SimulateArgs& args) {
                          std::to_string(limits::kMaxTrajectoryRows) +
                          " trajectory rows (~260 MB of CSV, all kept in memory): give fewer "
                          "--steps or a larger integrator.output_dt");
-    std::vector<double> row = {s.time, static_cast<double>(s.step), static_cast<double>(s.phase)};
-    row.insert(row.end(), s.x, s.x + info.state_dim());
+    std::vector<double> row(columns.size(), missing);
+    row[0] = s.time;
+    row[1] = s.step;
+    row[2] = s.phase;
+    for (int i = 0; i < s.dim; ++i) row[phase_columns[s.phase][i]] = s.x[i];
     rows.push_back(std::move(row));
   };
   const WalkResult walk = simulate_walk(*problem.model, x0, problem.params, args.steps,
                                         problem.integrator, args.out ? &recorder : nullptr,
-                                        stop_request());
+                                        StopOnSignal::stop_request());
   const nlohmann::ordered_json summary = walk_json(problem, x0, walk);
   if (args.out && format == OutputFormat::kJson) {
     nlohmann::ordered_json file = summary;
-    file["trajectory"] = {{"columns", columns}, {"rows", rows}};
-    write_output_file(*args.out, file.dump(1) + "\n");
+    nlohmann::ordered_json json_rows = nlohmann::ordered_json::array();
+    for (const auto& row : rows) {  // a coordinate the phase lacks is null
+      nlohmann::ordered_json r = nlohmann::ordered_json::array();
+      for (double v : row) r.push_back(std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v));
+      json_rows.push_back(std::move(r));
+    }
+    file["trajectory"] = {{"columns", columns}, {"rows", json_rows}};
+    write_file_atomically(*args.out, file.dump(1) + "\n");
   } else if (args.out) {
-    write_output_file(*args.out, trajectory_csv(columns, rows, walk));
+    write_file_atomically(*args.out, trajectory_csv(columns, rows, walk));
   }
   if (args.json)
     std::cout << summary.dump(2) << "\n";
   else
     print_walk(std::cout, problem, x0, walk);
-  if (walk.interrupted) return interrupt_exit_code();
+  if (walk.interrupted) return StopOnSignal::exit_code();
   // A fall is a result of the simulation, not an error: exit 0 and say so in the output.
   return kExitOk;
 }

@@ -1,0 +1,44 @@
+#pragma once
+// A file written in pieces that appears only when complete. The text goes to a temporary
+// with a unique name in the target's own folder (".NAME.PID.XXXXXX.tmp": the same file
+// system, so the rename is atomic), and commit() renames it over PATH. The temporary is
+// removed on every path the process controls: destroyed without commit() (an error, an
+// exception), or a second SIGINT/SIGTERM (stop_signal.hpp). Concurrent writers of one
+// path each write their own temporary; the last rename wins, with a complete file. A
+// user's file named like the target plus ".partial" is never touched.
+
+#include <cstdio>
+#include <string>
+
+namespace gaitcycle::cli {
+
+class AtomicFileWriter {
+ public:
+  /// Creates the temporary; InvalidInput naming `flag` and the path if it cannot.
+  AtomicFileWriter(const std::string& path, const std::string& flag = "--out");
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(const std::string& text);
+  /// Flushes, closes and renames onto the path; InvalidInput if any of it failed.
+  void commit();
+
+  /// The temporary's name (for tests and messages).
+  const std::string& temporary() const { return temporary_; }
+
+  /// Removes the temporaries of every writer alive (unlink only: async-signal-safe).
+  static void discard_all_in_signal_handler() noexcept;
+
+ private:
+  void discard() noexcept;
+  std::string path_, temporary_, flag_;
+  std::FILE* file_ = nullptr;
+  int slot_ = -1;  // where the signal handler finds the temporary's name, if a slot was free
+};
+
+/// Writes the whole `content` to `path` with an AtomicFileWriter.
+void write_file_atomically(const std::string& path, const std::string& content,
+                           const std::string& flag = "--out");
+
+}  // namespace gaitcycle::cli
