@@ -167,7 +167,7 @@ BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
   // One flag per point, each written by the one thread that computes it; read after join.
   std::vector<char> finished(run.part_size, 0);
   const auto start = std::chrono::steady_clock::now();
-  detail::run_work_items(run.part_size, options.threads, options.stop, [&](long k) {
+  detail::run_work_items(run.part_size, options.threads, options.should_stop, [&](long k) {
     Eigen::VectorXd x0(info.state_dim());
     BasinPoint& point = run.points[k];
     if (basin_start_state(model, p, fixed_point, spec, options.shard.point(k), x0)) {

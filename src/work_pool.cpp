@@ -8,7 +8,7 @@
 
 namespace gaitcycle::detail {
 
-void run_work_items(long count, int threads, const std::atomic<bool>* stop,
+void run_work_items(long count, int threads, const std::function<bool()>& should_stop,
                     const std::function<void(long)>& work) {
   // A basin point costs 20 us (a first-step fall) to 1 ms (30 steps): chunks of 8 touch
   // the shared counter rarely, and the last chunk leaves a thread idle for well under 10 ms.
@@ -19,7 +19,7 @@ void run_work_items(long count, int threads, const std::atomic<bool>* stop,
   std::mutex error_mutex;
   auto stopped = [&] {
     return failed.load(std::memory_order_relaxed) ||
-           (stop && stop->load(std::memory_order_relaxed));
+           (should_stop && should_stop());
   };
   auto worker = [&] {
     try {

@@ -9,10 +9,11 @@
 namespace gaitcycle::detail {
 
 /// Calls work(i) for i in [0, count) on `threads` threads (the caller's among them). Once
-/// `*stop` is set no further item is started (items already started finish); the caller
+/// `should_stop` (if set) returns true no further item is started (items already started
+/// finish); the caller
 /// records which items it finished. The first exception thrown by `work` stops the others
 /// and is rethrown once every thread has ended.
-void run_work_items(long count, int threads, const std::atomic<bool>* stop,
+void run_work_items(long count, int threads, const std::function<bool()>& should_stop,
                     const std::function<void(long)>& work);
 
 }  // namespace gaitcycle::detail

@@ -192,7 +192,7 @@ TEST(Basin, StopKeepsTheFinishedPrefix) {
   std::atomic<long> done{0};
   BasinRunOptions options;
   options.threads = 2;
-  options.stop = &stop;
+  options.should_stop = [&stop] { return stop.load(); };
   options.points_done = &done;
   std::thread stopper([&] {
     while (done.load() < 300) std::this_thread::yield();

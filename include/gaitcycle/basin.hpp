@@ -19,6 +19,7 @@
 
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle {
 
@@ -123,8 +124,10 @@ struct BasinShard {
 struct BasinRunOptions {
   int threads = 1;    ///< worker threads (the calling thread is one of them), >= 1
   BasinShard shard;   ///< which part of the grid
-  /// When set (from any thread, or a signal handler), no worker starts another point.
-  const std::atomic<bool>* stop = nullptr;
+  /// Polled by every worker before each point; once it returns true no worker starts
+  /// another point (BasinRun::interrupted). Called from several threads at once: it must
+  /// be thread-safe, e.g. reading a `std::atomic<bool>` a signal handler sets (stop.hpp).
+  StopRequest should_stop;
   /// Incremented once per finished point, for progress reports from another thread.
   std::atomic<long>* points_done = nullptr;
 };

@@ -218,7 +218,7 @@ int run_basin(const BasinArgs& args) {
   BasinRunOptions options;
   options.threads = flags.threads;
   options.shard = flags.shard;
-  options.stop = &StopOnSignal::requested();
+  options.should_stop = StopOnSignal::stop_request();
   options.points_done = &done;
   BasinRun run;
   {

@@ -1,6 +1,6 @@
 #pragma once
 // SIGINT and SIGTERM as a request to stop: while a StopOnSignal lives, either signal sets a
-// flag that long computations poll (through the library's StopRequest, or the flag itself),
+// flag that long computations poll through the library's StopRequest (gaitcycle/stop.hpp),
 // instead of killing the process, so that they can write what they finished, marked
 // interrupted, and exit 130 (SIGINT) or 143 (SIGTERM), the shells' 128 + signal. A second
 // signal removes the temporary of every output file being written (atomic_file_writer.hpp)
