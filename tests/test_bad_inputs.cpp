@@ -3,6 +3,7 @@
 // explains it. Every answer is one line on stderr, bounded in length (a 10 MB value is
 // echoed in about 80 characters), with nothing on stdout.
 
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -24,7 +25,8 @@ struct BadInput {
   std::string name;      // the test's name
   Setup setup;           // what {file} is
   std::function<std::string()> content;  // the file's content (kFile), made when needed
-  std::string args;      // the command line; {file}, {dir} and {p} (simplest.json) substituted
+  std::string args;      // the command line; {file}, {dir}, {out} (an output path of the
+                         // case's own, never written) and {p} (simplest.json) substituted
   int exit_code;         // 1: no gait, 2: invalid input
   std::string fragment;  // part of the one stderr line
 };
@@ -209,7 +211,7 @@ const std::vector<BadInput>& cases() {
                           "--state component 0 = 1e400: must be a finite number"));
     t.push_back(flag_case("HugeSimulateSteps", "simulate {p} --steps 1e9", 2,
                           "--steps = 1e9: must be an integer in [1, 100000]"));
-    t.push_back(flag_case("FlagGivenTwice", "simulate {p} --steps 3 --steps 4", 2, "--steps: At Most 1 required"));
+    t.push_back(flag_case("FlagGivenTwice", "simulate {p} --steps 3 --steps 4", 2, "--steps: given 2 times: must be given at most once"));
     t.push_back(flag_case("SetOutOfRange", "find {p} --set gamma=3", 2, "--set gamma = 3: must be a number in"));
     t.push_back(flag_case("SetGivenTwice", "find {p} --set gamma=0.01 --set gamma=0.02", 2, "--set gamma: given twice"));
     t.push_back(flag_case("ZeroPeriod", "find {p} --period 0", 2, "--period = 0: must be a number > 0"));
@@ -226,6 +228,49 @@ const std::vector<BadInput>& cases() {
     t.push_back({"OutIsADirectory", Setup::kDirectory, nullptr, "simulate {p} --out {file}", 2, ": is a directory: give a file name"});
     t.push_back({"OutIsAFifo", Setup::kFifo, nullptr, "simulate {p} --out {file}", 2, ": exists and is not a regular file"});
     // --- no gait -----------------------------------------------------------------------------
+    // --- basin, basin-merge and plot: the same validator, the same style -------------------
+    const std::string grid2 = " --grid theta_st_dot=-0.3:-0.1:10";
+    const std::string b = "basin {p} --out {out}.csv";
+    t.push_back(flag_case("BasinOneGrid", b + " --grid theta_st=0.1:0.2:10", 2,
+                          "--grid: given 1 time(s): must be given exactly twice"));
+    t.push_back(flag_case("BasinGridOfADependentCoordinate", b + " --grid phi=0.1:0.5:10" + grid2, 2,
+                          "--grid = \"phi=0.1:0.5:10\": phi is fixed by the section"));
+    t.push_back(flag_case("BasinGridUpsideDown", b + " --grid theta_st=0.3:0.1:10" + grid2, 2,
+                          "--grid theta_st HI = 0.1: must be a number > 0.3"));
+    t.push_back(flag_case("BasinGridTooFine", b + " --grid theta_st=0.1:0.3:1e9" + grid2, 2,
+                          "--grid theta_st N = 1e9: must be an integer in [1, 10000]"));
+    t.push_back(flag_case("BasinShardOutOfRange", b + " --grid theta_st=0.1:0.3:10" + grid2 + " --shard 3/3", 2,
+                          "--shard I = 3: must be an integer in [0, 2]"));
+    t.push_back(flag_case("BasinThreadsBeyond32Bits", b + " --grid theta_st=0.1:0.3:10" + grid2 + " --threads 4294967297",
+                          2, "--threads = 4294967297: must be an integer in [1, 1024]"));
+    t.push_back(flag_case("BasinFixNotANumber", b + " --grid theta_st=0.1:0.3:10" + grid2 + " --fix phi_dot=nan", 2,
+                          "--fix phi_dot = \"nan\": must be a finite number"));
+    t.push_back(flag_case("BasinOutNotATable", "basin {p} --grid theta_st=0.1:0.3:10" + grid2 + " --out {out}.json",
+                          2, "the basin is a table: must end in .csv"));
+    t.push_back({"BasinMergePartIsAFifo", Setup::kFifo, nullptr, "basin-merge {file} --out {out}.csv", 2,
+                 ": is a named pipe (FIFO), not a regular file"});
+    t.push_back(flag_case("PlotUnknownKind", "plot gait {p} --out {out}.png", 2,
+                          "plot KIND = \"gait\": must be one of angles, phase, multipliers, branch, walk or basin"));
+    t.push_back(flag_case("PlotZeroSteps", "plot walk {p} --steps 0 --out {out}.png", 2,
+                          "--steps = 0: must be an integer in [1, 200]"));
+    t.push_back(flag_case("PlotUnknownSolver", "plot angles {p} --solver bfgs --out {out}.png", 2,
+                          "--solver = \"bfgs\": must be one of ipopt or newton"));
+    t.push_back({"PlotInputIsAFifo", Setup::kFifo, nullptr, "plot angles {file} --out {out}.png", 2,
+                 ": is a named pipe (FIFO), not a regular file"});
+    t.push_back(file_case("PlotFolderIsAFile", "not a folder", "find {p} --plot", 2, ": not a folder"));
+    // --- more values ------------------------------------------------------------------------
+    t.push_back(file_case("DenormalIsANumberNotANonFinite", with_guess(R"("integrator": {"abs_tol": 1e-320})"),
+                          "simulate", 2, "integrator.abs_tol = 1e-320: must be a number in [1e-15, 1)"));
+    t.push_back(flag_case("NegativeSimulateSteps", "simulate {p} --steps -5", 2,
+                          "--steps = -5: must be an integer in [1, 100000]"));
+    t.push_back(flag_case("FractionalSimulateSteps", "simulate {p} --steps 2.5", 2,
+                          "--steps = 2.5: must be an integer in [1, 100000]"));
+    t.push_back(flag_case("UnknownFlag", "find {p} --tolerance 1e-9", 2,
+                          "--tolerance: not a flag of this command"));
+    t.push_back(file_case("LegMassAtTheHipOfTheFlatFeet", R"({"model": "flat", "params": {"a": 1}})", "find", 2,
+                          "params.a = 1: must be a number in [0, 0.99]"));
+    t.push_back(file_case("SlopeBeyondAQuarterTurn", R"({"model": "simplest", "params": {"gamma": 1}})", "find", 2,
+                          "params.gamma = 1: must be a number in [-0.78"));
     t.push_back(flag_case("FallingGuessIpopt", "find {p} --state 0.2,0.4,-2,0", 1,
                           "ipopt guess_failed: the guess falls (its step does not complete)"));
     t.push_back(flag_case("FallingGuessNewton", "find {p} --state 0.2,0.4,-2,0 --solver newton", 1,
@@ -257,6 +302,8 @@ TEST_P(BadInputs, AnsweredWithOneBoundedLine) {
   std::string args = c.args;
   replace_all(args, "{file}", path);
   replace_all(args, "{dir}", ::testing::TempDir());
+  const std::string out = temp_path(c.name + "_out");
+  replace_all(args, "{out}", out);
   replace_all(args, "{p}", problem("simplest.json"));
   const CliRun r = run(args);
   if (c.setup == Setup::kDirectory)
@@ -270,6 +317,15 @@ TEST_P(BadInputs, AnsweredWithOneBoundedLine) {
   // accepted range and its reason) stays well under this.
   EXPECT_LT(r.err.size(), 500u) << r.err.substr(0, 2000);
   EXPECT_EQ(r.out, "");
+  // Nothing written: no output and no temporary (".NAME_out.EXT.PID.XXXXXX.tmp").
+  const std::string out_name = out.substr(out.find_last_of('/') + 1);
+  if (DIR* dir = opendir(::testing::TempDir().c_str())) {
+    while (const dirent* e = readdir(dir)) {
+      const std::string f = e->d_name;
+      EXPECT_FALSE(f.rfind(out_name, 0) == 0 || f.rfind("." + out_name, 0) == 0) << "left behind: " << f;
+    }
+    closedir(dir);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInputs, ::testing::Range<std::size_t>(0, cases().size()),

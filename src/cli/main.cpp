@@ -2,9 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "echo.hpp"
 #include "gaitcycle/errors.hpp"
 #include "stop_signal.hpp"
 #include "limits.hpp"
@@ -50,6 +52,27 @@ auto choice(std::vector<std::string> choices) {
   };
 }
 std::string text(const std::string&, const std::string& value) { return value; }
+
+// CLI11's words for a flag given twice ("--steps: At Most 1 required but received 2"), in
+// the schema's style.
+// and for an unknown flag ("The following arguments were not expected: 1e-9 --tolerance"),
+// in the schema's style.
+std::string parse_error_message(const std::string& message) {
+  const std::string twice = ": At Most 1 required but received ";
+  if (const auto at = message.find(twice); at != std::string::npos)
+    return message.substr(0, at) + ": given " + message.substr(at + twice.size()) +
+           " times: must be given at most once (which value was meant?)";
+  const std::string unexpected = " not expected: ";
+  if (const auto at = message.find(unexpected); at != std::string::npos) {
+    std::stringstream rest(message.substr(at + unexpected.size()));
+    for (std::string token; rest >> token;)
+      if (token.size() > 1 && token[0] == '-')
+        return echo_plain(token, kEchoLimit) + ": not a flag of this command (its --help lists them)";
+    return "unexpected argument " + echo_plain(message.substr(at + unexpected.size()), kEchoLimit) +
+           ": not one this command takes";
+  }
+  return message;
+}
 
 // One line, however long the message (CLI11's own errors echo what was typed).
 std::string one_line(std::string message) {
@@ -179,7 +202,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gaitcycle: error: " << one_line(e.what()) << " (see gaitcycle --help)\n";
+    std::cerr << "gaitcycle: error: " << one_line(parse_error_message(e.what())) << " (see gaitcycle --help)\n";
     return kExitInvalidInput;
   } catch (const gaitcycle::InvalidInput& e) {  // a flag's value, checked while parsing
     std::cerr << "gaitcycle: error: " << one_line(e.what()) << "\n";
