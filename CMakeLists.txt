@@ -23,6 +23,7 @@ option(GAITCYCLE_INSTALL "Generate gaitcycle's install rules" ${GAITCYCLE_IS_TOP
 set(GAITCYCLE_PYTHON AUTO CACHE STRING
   "Build the Python bindings: AUTO (at top level, when pybind11 and numpy are found), ON or OFF")
 set_property(CACHE GAITCYCLE_PYTHON PROPERTY STRINGS AUTO ON OFF)
+option(GAITCYCLE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz)" OFF)
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -59,6 +60,8 @@ find_package(Threads REQUIRED)               # private: the basin's worker threa
 # Core library: model-agnostic (hybrid model interface, simulation, step map, solvers).
 add_library(gaitcycle
   src/format.cpp
+  src/echo.cpp
+  src/schema.cpp
   src/option_checks.cpp
   src/parameters.cpp
   src/model_registry.cpp
@@ -66,7 +69,9 @@ add_library(gaitcycle
   src/simulation.cpp
   src/stability.cpp
   src/newton.cpp
+  src/input_file.cpp
   src/problem.cpp
+  src/continuation_steps.cpp
   src/multiple_shooting_problem.cpp
   src/shooting_solver.cpp
   src/gait_search.cpp
@@ -120,6 +125,7 @@ if(GAITCYCLE_BUILD_CLI)
   add_executable(gaitcycle_cli
     src/cli/main.cpp
     src/cli/cli_common.cpp
+    src/cli/output_path.cpp
     src/cli/report.cpp
     src/cli/find_command.cpp
     src/cli/find_cycle.cpp
@@ -187,6 +193,9 @@ elseif(GAITCYCLE_PYTHON)
   add_subdirectory(python)
 endif()
 
+if(GAITCYCLE_FUZZ OR GAITCYCLE_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()
 if(GAITCYCLE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -29,8 +29,10 @@ inline std::string slurp(const std::string& path) {
 // Unique per test and process: ctest runs the tests in parallel processes.
 inline std::string temp_path(const std::string& name) {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  return ::testing::TempDir() + "gaitcycle_" + test->name() + "_" + std::to_string(getpid()) +
-         "_" + name;
+  std::string test_name = test->name();  // a parameterised test's "Name/Case" is one file
+  for (char& c : test_name)
+    if (c == '/') c = '_';
+  return ::testing::TempDir() + "gaitcycle_" + test_name + "_" + std::to_string(getpid()) + "_" + name;
 }
 
 inline CliRun run(const std::string& args) {

@@ -421,12 +421,12 @@ TEST_F(Plot, BadInputIsOneLineAndLeavesNoFile) {
   const std::string dir = fresh_dir("bad");
   const std::string out = " --out " + dir + "/x.png";
   const std::string simplest = problem("simplest.json");
-  expect_refused("plot gait " + simplest + out, "unknown KIND 'gait' (accepted: angles, phase", dir);
-  expect_refused("plot angles " + simplest + " --out " + dir + "/x.jpg", "extension '.jpg'", dir);
+  expect_refused("plot gait " + simplest + out, "plot KIND = \"gait\": must be one of angles, phase", dir);
+  expect_refused("plot angles " + simplest + " --out " + dir + "/x.jpg", "--out = \"" + dir + "/x.jpg\": extension \".jpg\"", dir);
   expect_refused("plot angles " + simplest + " --out " + dir + "/x.gif", ".gif is for plot walk", dir);
-  expect_refused("plot angles " + simplest + " --out " + dir + "/none/x.png", "no folder '" + dir + "/none'", dir);
+  expect_refused("plot angles " + simplest + " --out " + dir + "/none/x.png", "its folder \"" + dir + "/none\" does not exist", dir);
   expect_refused("plot branch " + simplest + out, "is a problem file; branch draws a `continue` result", dir);
-  expect_refused("plot walk " + simplest + " --steps 0" + out, "--steps 0", dir);
+  expect_refused("plot walk " + simplest + " --steps 0" + out, "--steps = 0: must be an integer in [1, 200]", dir);
   expect_refused("plot angles " + simplest + " --fixed-point 1,2" + out, "--fixed-point", dir);
   expect_refused("plot angles " + simplest + " --set gamma=2" + out, "gamma", dir);
   expect_refused("plot angles " + problem("missing.json") + out, "missing.json", dir);
@@ -437,11 +437,11 @@ TEST_F(Plot, BadInputIsOneLineAndLeavesNoFile) {
                                "branches": [{"cycle_steps": 1, "status": "reached_end",
                                              "bifurcations": [], "points": [{"parameter": 0.009}]}]})";
   expect_refused("plot angles " + branch + out, "is a `continue` result", dir);
-  expect_refused("plot branch " + branch + out, "'branches[0].points[0].fixed_point': missing", dir);
+  expect_refused("plot branch " + branch + out, ": branches[0].points[0].fixed_point: missing", dir);
   expect_refused("plot branch " + branch + " --set gamma=0.01" + out, "--set: not for plot branch", dir);
   const std::string csv = inputs + "/basin.csv";
   std::ofstream(csv) << "theta_st,theta_st_dot,outcome,steps,distance\n0.1,-0.2,flew,1,1\n";
-  expect_refused("plot basin " + csv + out, "outcome 'flew' (accepted: converged, walking", dir);
+  expect_refused("plot basin " + csv + out, "outcome = \"flew\": must be one of converged, walking", dir);
   expect_refused("find " + simplest + " --all --plot " + dir + "/sets", "--plot draws one gait", dir);
   // Without gnuplot on PATH: said before any work.
   const CliRun none = run_with_path("/nonexistent", "plot angles " + simplest + out);

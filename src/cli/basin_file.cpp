@@ -8,6 +8,9 @@
 #include "cli_common.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "echo.hpp"
+#include "input_file.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -50,9 +53,10 @@ Eigen::Vector2d parse_point(const std::string& text, const std::string& flag) {
   std::vector<std::string> tokens;
   for (std::string t; in >> t;) tokens.push_back(t);
   if (tokens.size() != 2)
-    throw InvalidInput(flag + " '" + text + "': expected two numbers x,y (the fixed point in the "
+    throw InvalidInput(flag + " = " + echo_text(text) + ": must be two numbers x,y (the fixed point in the "
                        "basin's two coordinates)");
-  return {parse_number(tokens[0], flag + " x"), parse_number(tokens[1], flag + " y")};
+  return {schema::flag_number(flag + " x", tokens[0], schema::RealRule{}),
+          schema::flag_number(flag + " y", tokens[1], schema::RealRule{})};
 }
 
 BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
@@ -64,7 +68,7 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
   std::vector<double> cell_x, cell_y;
   int line_no = 0;
   const auto fail = [&](const std::string& what) -> InvalidInput {
-    return InvalidInput(source + ":" + std::to_string(line_no) + ": " + what);
+    return InvalidInput(echo_path(source) + ":" + std::to_string(line_no) + ": " + what);
   };
   for (std::string line; std::getline(in, line);) {
     ++line_no;
@@ -88,7 +92,7 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
         if (header[c] == "distance") distance_col = int(c);
       }
       if (header.size() < 3 || outcome_col < 2)
-        throw fail("header '" + t + "': expected the two grid coordinates, then outcome, steps, "
+        throw fail("header = " + echo_text(t) + ": must be the two grid coordinates, then outcome, steps, "
                    "distance (e.g. theta_st,theta_st_dot,outcome,steps,distance)");
       f.x_name = header[0];
       f.y_name = header[1];
@@ -96,16 +100,16 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
     }
     if (fields.size() != header.size())
       throw fail(std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size()));
-    cell_x.push_back(parse_number(fields[0], source + ":" + std::to_string(line_no) + ": " + f.x_name));
-    cell_y.push_back(parse_number(fields[1], source + ":" + std::to_string(line_no) + ": " + f.y_name));
+    cell_x.push_back(schema::flag_number(source + ":" + std::to_string(line_no) + ": " + f.x_name, fields[0], schema::RealRule{}));
+    cell_y.push_back(schema::flag_number(source + ":" + std::to_string(line_no) + ": " + f.y_name, fields[1], schema::RealRule{}));
     const auto& names = basin_outcomes();
     const auto it = std::find(names.begin(), names.end(), fields[std::size_t(outcome_col)]);
     if (it == names.end())
-      throw fail("outcome '" + fields[std::size_t(outcome_col)] +
-                 "' (accepted: converged, walking, fell_forward, fell_backward, no_heel_strike)");
+      throw fail("outcome = " + echo_text(fields[std::size_t(outcome_col)]) +
+                 ": must be one of " + schema::choice_list(names));
     f.outcome.push_back(int(it - names.begin()));
     const auto optional_number = [&](int col) {
-      return col < 0 ? NAN : parse_number(fields[std::size_t(col)], source + ":" + std::to_string(line_no) + ": " + header[std::size_t(col)]);
+      return col < 0 ? NAN : schema::flag_number(source + ":" + std::to_string(line_no) + ": " + header[std::size_t(col)], fields[std::size_t(col)], schema::RealRule{});
     };
     f.steps.push_back(optional_number(steps_col));
     f.distance.push_back(optional_number(distance_col));
@@ -144,11 +148,8 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
 }
 
 BasinFile read_basin_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot read this file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_basin_csv(text.str(), path);
+  // A basin CSV is ~60 bytes a point: 4 GiB is a grid of 7e7 points, beyond any picture.
+  return parse_basin_csv(read_input_file(path, "basin CSV", std::int64_t{4} << 30), path);
 }
 
 }  // namespace gaitcycle::cli

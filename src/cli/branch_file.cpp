@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cli_common.hpp"
+#include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "plot_text.hpp"
@@ -16,7 +17,7 @@ struct Reader {
   const std::string& source;
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InvalidInput(source + ": '" + field + "': " + what +
+    throw InvalidInput(echo_path(source) + ": " + field + ": " + what +
                        " (a `gaitcycle continue` JSON: its --json output or --out FILE.json)");
   }
   const Json& member(const Json& j, const std::string& field, const std::string& key) const {

@@ -1,8 +1,8 @@
 #pragma once
 // The gaitcycle subcommands. Each returns the process exit code; InvalidInput propagates
-// to main, which prints it as one line.
+// to main, which prints it as one line. Flags arrive checked by their rules (main.cpp):
+// an optional is a flag not given, so the problem file's value or the default applies.
 
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,14 +12,14 @@ namespace gaitcycle::cli {
 struct FindArgs {
   std::string problem;
   std::vector<std::string> sets;
-  std::string state;
-  std::string period;  ///< --period: the gait's period (all K steps with --cycle-steps K)
+  std::optional<std::string> state;
+  std::optional<double> period;  ///< --period: the gait's period (all K steps with --cycle-steps K)
   std::string solver = "ipopt";
-  int segments = -1;  ///< -1: the problem file's (default 4)
-  std::string warm_start;  ///< "", "guess", "ivp" or "search"
+  std::optional<int> segments;     ///< unset: the problem file's (default 4)
+  std::string warm_start;          ///< "", "guess", "ivp" or "search"
   bool all = false;
-  long seed = -1;  ///< -1: the problem file's (default 1)
-  int cycle_steps = 1;  ///< find a period-K gait
+  std::optional<unsigned> seed;    ///< unset: the problem file's (default 1)
+  int cycle_steps = 1;             ///< find a period-K gait
   bool json = false;
   std::string plot;  ///< --plot DIR: the gait's pictures
 };
@@ -28,24 +28,24 @@ int run_find(const FindArgs& args);
 struct SimulateArgs {
   std::string problem;
   std::vector<std::string> sets;
-  std::string state;
+  std::optional<std::string> state;
   int steps = 10;
-  std::string out;
+  std::optional<std::string> out;
   bool json = false;
 };
 int run_simulate(const SimulateArgs& args);
 
-struct ContinueArgs {  ///< unset (empty / NaN / 0) fields come from the problem file
+struct ContinueArgs {
   std::string problem;
   std::vector<std::string> sets;
-  std::string state;
-  std::string param;
-  double from = std::numeric_limits<double>::quiet_NaN(), to = std::numeric_limits<double>::quiet_NaN();
-  double step = 0.0, min_step = 0.0, max_step = 0.0;
-  std::string method;
-  int cycle_steps = 0;
-  int cascade = 0;  ///< follow period doublings up to this many steps per cycle
-  std::string out;
+  std::optional<std::string> state;
+  std::optional<std::string> param;
+  std::optional<double> from, to;
+  std::optional<double> step, min_step, max_step;
+  std::string method;               ///< "", "arclength" or "natural"
+  std::optional<int> cycle_steps;
+  std::optional<int> cascade;       ///< follow period doublings up to this many steps per cycle
+  std::optional<std::string> out;
   bool json = false;
   std::string plot;  ///< --plot DIR: the branch pictures
 };
@@ -56,7 +56,7 @@ int run_models(bool json);
 struct PlotArgs {  ///< `gaitcycle plot KIND INPUT --out FILE`
   std::string kind, input, out;
   std::vector<std::string> sets;
-  std::string state;
+  std::optional<std::string> state;
   std::string solver;  ///< "" (ipopt), "ipopt" or "newton"
   std::optional<int> steps;  ///< none: the kind's default
   std::string fixed_point;  ///< basin: "x,y"

@@ -48,10 +48,10 @@ DrawnGait drawn_gait(const Problem& problem, const FoundGait& gait, const Stabil
   return make(problem, gait.x, gait.period, stability);
 }
 
-DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::string& state,
+DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::optional<std::string>& state,
                                 const std::string& solver) {
   DrawnGaitAnswer answer;
-  if (!state.empty() || problem.guess_state) {
+  if (state || problem.guess_state) {
     FindArgs args;
     args.state = state;
     args.solver = solver;

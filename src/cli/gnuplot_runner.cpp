@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gaitcycle/errors.hpp"
+#include "echo.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -125,7 +126,7 @@ void render_picture(const std::string& gnuplot, const PictureFiles& files, const
     for (const std::string& name : {data, script, image}) std::remove(files.path(name).c_str());
   };
   try {
-    const std::string what = flag + " '" + files.path(files.image) + "': ";
+    const std::string what = flag + " = " + echo_text(files.path(files.image)) + ": ";
     write_text(files.path(data), picture.data, what + "its data " + files.data);
     write_text(files.path(script), picture.script, what + "its script " + files.script);
   } catch (...) {
@@ -145,7 +146,7 @@ void render_picture(const std::string& gnuplot, const PictureFiles& files, const
                                  std::pair{image, files.image}})
     if (std::rename(files.path(from).c_str(), files.path(to).c_str()) != 0) {
       remove_all();
-      throw InvalidInput(flag + " '" + files.path(to) + "': cannot replace this file");
+      throw InvalidInput(flag + " = " + echo_text(files.path(to)) + ": cannot replace this file");
     }
 }
 

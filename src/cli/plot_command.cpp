@@ -3,13 +3,15 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <fstream>
+#include <cstdint>
 #include <iostream>
-#include <sstream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
+#include "echo.hpp"
+#include "input_file.hpp"
+#include "schema.hpp"
 #include "plot_kinds.hpp"
 #include "plot_sets.hpp"
 
@@ -20,19 +22,15 @@ const std::vector<std::string> kKinds = {"angles", "phase", "multipliers", "bran
 
 // The steps drawn when --steps is not given: three as in the paper's Fig. 8a, one closed
 // cycle for the phase plane, four for the walker to get going down the slope.
+// A `continue` JSON is ~1 kB a point: 256 MiB is far beyond the longest branch.
+constexpr std::int64_t kMaxPlotInputBytes = std::int64_t{256} << 20;
+
 int default_steps(const std::string& kind) {
   if (kind == "phase") return 1;
   if (kind == "walk") return 4;
   return 3;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot read this file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Flags that only some kinds and inputs take are refused elsewhere, never ignored.
 void check_flags(const PlotArgs& args, bool problem_input) {
@@ -42,15 +40,11 @@ void check_flags(const PlotArgs& args, bool problem_input) {
   };
   const bool walks = args.kind == "angles" || args.kind == "phase" || args.kind == "walk";
   if (args.steps && !walks) refuse("--steps", "angles, phase and walk");
-  if (args.steps && (*args.steps < 1 || *args.steps > 200))
-    throw InvalidInput("--steps " + std::to_string(*args.steps) + ": must be an integer in [1, 200]");
   if (!problem_input) {
     if (!args.sets.empty()) refuse("--set", "a problem file");
-    if (!args.state.empty()) refuse("--state", "a problem file");
+    if (args.state) refuse("--state", "a problem file");
     if (!args.solver.empty()) refuse("--solver", "a problem file");
   }
-  if (!args.solver.empty() && args.solver != "ipopt" && args.solver != "newton")
-    throw InvalidInput("--solver '" + args.solver + "': accepted: ipopt, newton");
   if (!args.fixed_point.empty() && args.kind != "basin") refuse("--fixed-point", "plot basin");
 }
 
@@ -110,17 +104,20 @@ int plot_problem_file(const PlotArgs& args, const PictureFiles& files, const std
 
 int run_plot(const PlotArgs& args) {
   if (std::find(kKinds.begin(), kKinds.end(), args.kind) == kKinds.end())
-    throw InvalidInput("plot: unknown KIND '" + args.kind +
-                       "' (accepted: angles, phase, multipliers, branch, walk, basin)");
+    schema::reject("plot KIND", echo_text(args.kind),
+                   "one of " + schema::choice_list(kKinds));
   const PictureFiles files = picture_files(args.out, args.kind);
   struct stat st;
   if (::stat(files.directory.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw InvalidInput("--out '" + args.out + "': no folder '" + files.directory + "'");
+    throw InvalidInput("--out = " + echo_text(args.out) + ": its folder " + echo_text(files.directory) +
+                       " does not exist");
   const std::string gnuplot = find_gnuplot();
   if (args.kind == "basin") return plot_basin(args, files, gnuplot);
   // A `continue` result or a problem file: told apart by its "branches".
   const nlohmann::ordered_json json =
-      nlohmann::ordered_json::parse(read_text(args.input), nullptr, /*allow_exceptions=*/false);
+      nlohmann::ordered_json::parse(read_input_file(args.input, "plot input (a problem file, or a `continue` JSON)",
+                                                    kMaxPlotInputBytes),
+                                    nullptr, /*allow_exceptions=*/false);
   if (is_branch_json(json)) return plot_branch_file(args, json, files, gnuplot);
   return plot_problem_file(args, files, gnuplot);
 }
@@ -129,11 +126,11 @@ void prepare_plot_directory(const std::string& dir) {
   find_gnuplot();
   struct stat st;
   if (::stat(dir.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw InvalidInput("--plot '" + dir + "': not a folder");
+    if (!S_ISDIR(st.st_mode)) throw InvalidInput("--plot = " + echo_text(dir) + ": not a folder: must be a folder for the pictures");
     return;
   }
   if (::mkdir(dir.c_str(), 0777) != 0)
-    throw InvalidInput("--plot '" + dir + "': cannot make this folder (its parent must exist)");
+    throw InvalidInput("--plot = " + echo_text(dir) + ": cannot make this folder (its parent must exist)");
 }
 
 void write_gait_pictures(const DrawnGait& gait, const std::string& dir) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "gaitcycle/errors.hpp"
+#include "echo.hpp"
 
 namespace gaitcycle::cli {
 
@@ -23,7 +24,7 @@ PictureFiles picture_files(const std::string& out, const std::string& kind, cons
       walk ? "accepted: .gif (the animation), .png, .svg or .pdf (a strip of poses)"
            : "accepted: .png, .svg, .pdf (.gif is for plot walk)";
   const auto bad = [&](const std::string& what) {
-    return InvalidInput(flag + " '" + out + "': " + what + " (" + accepted + ")");
+    return InvalidInput(flag + " = " + echo_text(out) + ": " + what + " (" + accepted + ")");
   };
   PictureFiles files;
   if (ext == ".png")
@@ -35,7 +36,7 @@ PictureFiles picture_files(const std::string& out, const std::string& kind, cons
   else if (ext == ".gif" && walk)
     files.format = ImageFormat::kGif;
   else
-    throw bad(ext.empty() ? std::string("no extension") : "extension '" + ext + "'");
+    throw bad(ext.empty() ? std::string("no extension") : "extension " + echo_text(ext));
   const std::string stem = name.substr(0, dot);
   files.directory = slash == std::string::npos ? "." : (slash == 0 ? "/" : out.substr(0, slash));
   files.image = name;
