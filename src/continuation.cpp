@@ -29,7 +29,7 @@ struct LocateFailed : std::runtime_error {
 
 // A branch point from a completed step from x (with dP/dx).
 BranchPoint branch_point_from_step(const HybridModel& model, const Eigen::VectorXd& x,
-                                   const Eigen::VectorXd& p, double parameter,
+                                   const Eigen::VectorXd& /*p*/, double parameter,
                                    const StepResult& step) {
   BranchPoint b;
   b.parameter = parameter;

@@ -197,7 +197,7 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
       std::atomic<bool> stop{false};
       BasinRunOptions options;
       options.threads = threads;
-      options.stop = &stop;
+      options.should_stop = [&stop] { return stop.load(std::memory_order_relaxed); };
       std::mutex mutex;
       std::condition_variable finished;
       bool done = false;

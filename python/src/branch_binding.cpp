@@ -109,7 +109,7 @@ ContinueOutcome run(const PyProblem& pp, const ContinueRequest& r) {
       throw InvalidInput("method='" + *r.method + "': accepted: arclength, natural");
   }
   if (r.cycle_steps) options.cycle_steps = *r.cycle_steps;
-  const int cascade = r.cascade ? *r.cascade : std::max(problem.cascade, options.cycle_steps);
+  const int cascade = r.cascade ? *r.cascade : std::max(problem.continuation_given.cascade.value_or(1), options.cycle_steps);
   options.validate();
   if (cascade < options.cycle_steps || cascade > 64)
     throw InvalidInput("cascade=" + std::to_string(cascade) +

@@ -108,7 +108,7 @@ py::dict problem_dict(const PyProblem& p) {
     cd["to"] = c.to;
     cd["method"] = c.method == ContinuationMethod::kNatural ? "natural" : "arclength";
     cd["cycle_steps"] = c.cycle_steps;
-    cd["cascade"] = problem.cascade;
+    cd["cascade"] = problem.continuation_given.cascade.value_or(1);
     d["continuation"] = cd;
   } else {
     d["continuation"] = py::none();

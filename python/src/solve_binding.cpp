@@ -153,7 +153,7 @@ void find_cycle(Problem problem, const FindRequest& r, FindOutcome& out) {
   cli::FindArgs args;  // what find_period_k reads: the solver, and whether a period was given
   args.solver = r.solver;
   args.cycle_steps = r.cycle_steps;
-  if (r.period) args.period = format_number(*r.period);
+  if (r.period) args.period = *r.period;
   const cli::CycleAnswer answer = cli::find_period_k(problem, *cycle, base, guess, args);
   if (!answer.ok) return fail(out, problem, answer.failure);
   const Stability stability =
