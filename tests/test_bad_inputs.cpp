@@ -78,7 +78,7 @@ const std::vector<BadInput>& cases() {
     t.push_back(file_case("DeepParams", [] { return "{\"model\": \"simplest\", \"params\": " + nested(100000) + "}"; },
                           "find", 2, "params = [[[["));
     t.push_back(file_case("TenMegabyteModelName", [=] { return "{\"model\": \"" + ten_mb() + "\"}"; }, "find", 2,
-                          "...\" (10485760 characters): must be one of compass, curved, flat or simplest"));
+                          "...\" (10485760 characters): must be one of compass, curved, flat, kneed or simplest"));
     t.push_back(file_case("MillionElementState",
                           [] { return "{\"model\": \"simplest\", \"guess\": {\"state\": [" + repeated("0.1", 1000000) + "]}}"; },
                           "find", 2, "(an array of 1000000 elements): must be an array of 4 numbers"));

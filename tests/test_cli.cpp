@@ -188,7 +188,7 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   const std::string p = problem("simplest.json");
   expect_error("find /no/such/file.json", 2, "/no/such/file.json: cannot open this problem file (No such file or directory)");
   expect_error("find " + bad, 2, "malformed JSON");
-  expect_error("find " + unknown, 2, "model = \"hexapod\": must be one of compass, curved, flat or simplest");
+  expect_error("find " + unknown, 2, "model = \"hexapod\": must be one of compass, curved, flat, kneed or simplest");
   expect_error("find " + p + " --set beta=1", 2, "--set beta = 1: must be a parameter of model simplest");
   expect_error("find " + p + " --set gamma=nan", 2, "--set gamma = \"nan\": must be a finite number");
   expect_error("find " + p + " --set gamma=abc", 2, "--set gamma = \"abc\": must be a finite number");

@@ -266,10 +266,10 @@ TEST(ParameterRanges, EverySolverRejectsAParameterOutsideItsRange) {
       call();
       ADD_FAILURE() << solver << " accepted gamma = 2";
     } catch (const InvalidInput& e) {
-      EXPECT_TRUE(std::string(e.what()).find("'gamma'") != std::string::npos ||
-                  std::string(e.what()).find("'a'") != std::string::npos)
+      // The parameter, its value and the accepted range (the schema's message form).
+      EXPECT_TRUE(std::string(e.what()).find("gamma = 2: must be a number in") != std::string::npos ||
+                  std::string(e.what()).find("a = 1: must be a number in") != std::string::npos)
           << solver << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find("out of range"), std::string::npos) << solver << ": " << e.what();
     }
   };
   expect_range_error([&] { simulate_step(*model, x, p, integrator); }, "simulate_step");
@@ -292,7 +292,7 @@ TEST(ParameterRanges, ContinuationRejectsAnOtherParameterOutsideItsRange) {
     continue_gait(compass, vec({0.27, 0.54, -0.35, -0.23}), vec({0.05, -1.0, 0.5}), continuation, {});
     FAIL() << "accepted beta = -1";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("'beta'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("beta = -1: must be"), std::string::npos) << e.what();
   }
 }
 
