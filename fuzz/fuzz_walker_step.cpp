@@ -3,6 +3,7 @@
 // states, with the exact Jacobian; plus the model's own flow, guard and reset at the
 // state. Bad parameters and states must be InvalidInput; everything else a status.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -81,14 +82,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   if (!valid) return 0;
-  // The model's own pieces at the state, with their Jacobians.
+  // Parameters that are each in range but invalid together (the kneed walker's segments
+  // must add up to the leg) are InvalidInput for every solver: nothing to step.
+  if (!model->parameter_conflict(p.data()).empty()) return 0;
+  // The model's own pieces at a state of each phase (phases may have their own sizes).
   if (x.allFinite()) {
-    const int n = info.state_dim(), m = info.parameter_count();
+    const int m = info.parameter_count();
     for (int phase = 0; phase < info.phase_count(); ++phase) {
-      std::vector<double> f(n), A(n * n), B(n * m), gx(n), gp(m), xp(n), R(n * n), Rp(n * m);
-      model->flow(phase, x.data(), p.data(), f.data(), A.data(), B.data());
-      model->guard(phase, x.data(), p.data(), gx.data(), gp.data());
-      model->reset(phase, x.data(), p.data(), xp.data(), R.data(), Rp.data());
+      const int n = info.phase_dim(phase);
+      const int n_next = phase + 1 < info.phase_count() ? info.phase_dim(phase + 1) : info.state_dim();
+      Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+      z.head(std::min<int>(n, int(x.size()))) = x.head(std::min<int>(n, int(x.size())));
+      std::vector<double> f(n), A(n * n), B(n * m), gx(n), gp(m), xp(n_next), R(n_next * n), Rp(n_next * m);
+      const double* xz = z.data();
+      model->flow(phase, xz, p.data(), f.data(), A.data(), B.data());
+      model->guard(phase, xz, p.data(), gx.data(), gp.data());
+      model->reset(phase, xz, p.data(), xp.data(), R.data(), Rp.data());
     }
   }
   // One step with its exact Jacobian, bounded: a fuzzed state may neither fall nor land.
