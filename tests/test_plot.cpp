@@ -428,9 +428,11 @@ TEST_F(Plot, GnuplotFailureBecomesTheErrorAndLeavesNoFile) {
   // written for it are removed with the half-made image.
   const std::string dir = fresh_dir("broken");
   const std::string bin = fresh_dir("broken_bin");
-  // Its arguments: -e "datafile = ...; outfile = ...", then the script (a.gp.partial).
+  // Its arguments: -e "datafile = '...'; outfile = '...'", then the script; it makes a
+  // half image at outfile.
   std::ofstream(bin + "/gnuplot") << "#!/bin/sh\necho 'line 7: undefined variable: boom' >&2\n"
-                                     ": > \"${3%.gp.partial}.png.partial\"\nexit 1\n";
+                                     "out=$(printf '%s' \"$2\" | sed \"s/.*outfile = '\\([^']*\\)'.*/\\1/\")\n"
+                                     "echo half > \"$out\"\nexit 1\n";
   fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
   const CliRun r = run_with_path(bin, "plot angles " + problem("simplest.json") + " --out " + dir + "/a.png");
   EXPECT_EQ(r.exit_code, 3) << r.err;

@@ -110,6 +110,11 @@ void AtomicFileWriter::write(const std::string& text) {
   if (file_) std::fwrite(text.data(), 1, text.size(), file_);
 }
 
+void AtomicFileWriter::flush() {
+  if (!file_ || std::fflush(file_) != 0 || std::ferror(file_) != 0)
+    throw InvalidInput(flag_ + " = " + echo_text(path_) + ": writing failed (" + std::strerror(errno) + ")");
+}
+
 void AtomicFileWriter::commit() {
   const bool written = file_ && std::ferror(file_) == 0;
   const int error_before = errno;

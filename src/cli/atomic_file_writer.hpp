@@ -21,10 +21,13 @@ class AtomicFileWriter {
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
 
   void write(const std::string& text);
+  /// Flushes what was written to the temporary (for another program to read it there);
+  /// InvalidInput if that failed.
+  void flush();
   /// Flushes, closes and renames onto the path; InvalidInput if any of it failed.
   void commit();
 
-  /// The temporary's name (for tests and messages).
+  /// The temporary's path: the target's folder, then ".NAME.PID.XXXXXX.tmp".
   const std::string& temporary() const { return temporary_; }
 
   /// Removes the temporaries of every writer alive (unlink only: async-signal-safe).

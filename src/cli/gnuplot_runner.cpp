@@ -8,14 +8,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
-#include "gaitcycle/errors.hpp"
+#include "atomic_file_writer.hpp"
 #include "echo.hpp"
+#include "gaitcycle/errors.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -23,18 +23,6 @@ namespace {
 bool is_executable_file(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// Writes `content` to `path`; `what` names the file for messages ("--out 'x.png': its data").
-void write_text(const std::string& path, const std::string& content, const std::string& what) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InvalidInput(what + ": cannot write it there");
-  out << content;
-  out.close();
-  if (!out) {
-    std::remove(path.c_str());
-    throw InvalidInput(what + ": writing failed");
-  }
 }
 
 // gnuplot's single-quoted string (no escapes; a quote is doubled).
@@ -119,35 +107,31 @@ std::string find_gnuplot() {
 
 void render_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
                     const std::string& flag) {
-  const std::string suffix = ".partial";
-  const std::string data = files.data + suffix, script = files.script + suffix,
-                    image = files.image + suffix;
-  const auto remove_all = [&] {
-    for (const std::string& name : {data, script, image}) std::remove(files.path(name).c_str());
+  // All three under unique temporaries beside them (atomic_file_writer.hpp): gnuplot reads
+  // the data and script and draws the image there, and only a picture it drew without a
+  // word is renamed into place, with its data and script. Any failure, or a second
+  // signal, leaves none of them; a user's NAME.png.partial is never touched.
+  AtomicFileWriter data(files.path(files.data), flag), script(files.path(files.script), flag),
+      image(files.path(files.image), flag);
+  data.write(picture.data);
+  data.flush();
+  script.write(picture.script);
+  script.flush();
+  const auto name = [](const AtomicFileWriter& file) {  // relative to files.directory
+    const std::string& path = file.temporary();
+    return path.substr(path.find_last_of('/') + 1);
   };
-  try {
-    const std::string what = flag + " = " + echo_text(files.path(files.image)) + ": ";
-    write_text(files.path(data), picture.data, what + "its data " + files.data);
-    write_text(files.path(script), picture.script, what + "its script " + files.script);
-  } catch (...) {
-    remove_all();
-    throw;
-  }
   const Run run = run_in(files.directory, {gnuplot, "-e",
-                                           "datafile = " + quoted(data) + "; outfile = " + quoted(image),
-                                           script});
+                                           "datafile = " + quoted(name(data)) + "; outfile = " +
+                                               quoted(name(image)),
+                                           name(script)});
   const std::string said = unexpected_output(run.output);
-  if (run.exit_code != 0 || !said.empty()) {
-    remove_all();
+  if (run.exit_code != 0 || !said.empty())
     throw std::runtime_error("gnuplot failed to draw " + files.path(files.image) + " (exit " +
                              std::to_string(run.exit_code) + ")" + (said.empty() ? "" : ": " + said));
-  }
-  for (const auto& [from, to] : {std::pair{data, files.data}, std::pair{script, files.script},
-                                 std::pair{image, files.image}})
-    if (std::rename(files.path(from).c_str(), files.path(to).c_str()) != 0) {
-      remove_all();
-      throw InvalidInput(flag + " = " + echo_text(files.path(to)) + ": cannot replace this file");
-    }
+  data.commit();
+  script.commit();
+  image.commit();
 }
 
 }  // namespace gaitcycle::cli
