@@ -89,6 +89,24 @@ TEST(OutputFiles, TerminatedAtAnyMomentLeavesNoTemporaryAndNoHalfFile) {
   }
 }
 
+TEST(OutputFiles, APictureKilledWhileDrawnLeavesNoTemporary) {
+  // plot is all or nothing: SIGTERM ends it at once, and before, while or after gnuplot
+  // draws the animation from the data and script beside it, none of the three temporaries
+  // stays behind.
+  const std::string out = temp_path("walk.gif");
+  const std::string stem = base_name(out).substr(0, base_name(out).size() - 4);
+  for (int k = 0; k < 6; ++k) {
+    CliProcess p({"plot", "walk", problem("simplest.json"), "--out", out}, temp_path("stdout"), temp_path("stderr"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100 * k));
+    p.signal(SIGTERM);
+    const int code = p.wait();
+    EXPECT_TRUE(code == 143 || code == 0) << code;
+    for (const char* ext : {".gif", ".dat", ".gp"})
+      EXPECT_EQ(temporaries_of(stem + ext), 0) << ext << " after " << 100 * k << " ms";
+  }
+  for (const char* ext : {".gif", ".dat", ".gp"}) std::remove((out.substr(0, out.size() - 4) + ext).c_str());
+}
+
 TEST(OutputFiles, IpoptConsoleOutputGoesToStandardError) {
   const std::string file = temp_path("verbose.json");
   std::ofstream(file) << R"({"model": "simplest", "guess": {"state": [0.2, 0.4, -0.2, -0.016], "period": 3.9},

@@ -1,5 +1,6 @@
 #include "gnuplot_runner.hpp"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include "atomic_file_writer.hpp"
 #include "echo.hpp"
 #include "gaitcycle/errors.hpp"
+#include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -45,9 +47,18 @@ Run run_in(const std::string& directory, const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The signals wait until the child is known to their handler (stop_signal.hpp), which
+  // ends it before removing the temporaries it may be writing.
+  sigset_t ending, previous;
+  sigemptyset(&ending);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&ending, s);
+  ::sigprocmask(SIG_BLOCK, &ending, &previous);
   const pid_t pid = ::fork();
+  if (pid > 0) set_running_child(pid);
+  if (pid != 0) ::sigprocmask(SIG_SETMASK, &previous, nullptr);
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     ::close(pipe_fds[0]);
     ::dup2(pipe_fds[1], STDOUT_FILENO);
     ::dup2(pipe_fds[1], STDERR_FILENO);
@@ -70,6 +81,7 @@ Run run_in(const std::string& directory, const std::vector<std::string>& argv) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  set_running_child(0);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }

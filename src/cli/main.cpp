@@ -83,6 +83,12 @@ std::string one_line(std::string message) {
   return message;
 }
 
+int report_interrupted() {
+  std::cerr << "gaitcycle: interrupted (" << gaitcycle::cli::StopOnSignal::signal_name()
+            << ") before anything was finished; nothing was written\n";
+  return gaitcycle::cli::StopOnSignal::exit_code();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,6 +216,9 @@ int main(int argc, char** argv) {
   }
 
   int code = kExitInvalidInput;
+  // A signal removes the temporaries before it ends the process; the long commands take
+  // SIGINT and SIGTERM as "stop and keep what is done" instead (StopOnSignal, inside).
+  const EndOnSignal end_on_signal;
   try {
     if (*find_cmd) code = run_find(find);
     if (*sim_cmd) code = run_simulate(sim);
@@ -218,14 +227,14 @@ int main(int argc, char** argv) {
     if (*plot_cmd) code = run_plot(plot);
     if (*basin_cmd) code = run_basin(basin);
     if (*merge_cmd) code = run_basin_merge(merge);
+  } catch (const Interrupted&) {
+    return report_interrupted();
   } catch (const gaitcycle::InvalidInput& e) {
+    if (StopOnSignal::requested()) return report_interrupted();  // e.g. gnuplot got the Ctrl-C too
     std::cerr << "gaitcycle: error: " << one_line(e.what()) << "\n";
     return kExitInvalidInput;
-  } catch (const Interrupted&) {
-    std::cerr << "gaitcycle: interrupted (" << StopOnSignal::signal_name()
-              << ") before anything was finished; nothing was written\n";
-    return StopOnSignal::exit_code();
   } catch (const std::exception& e) {
+    if (StopOnSignal::requested()) return report_interrupted();
     std::cerr << "gaitcycle: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
   }

@@ -9,6 +9,8 @@
 // (basin, continue, find's search, simulate) each live inside one StopOnSignal.
 
 #include <atomic>
+#include <sys/types.h>
+
 #include <csignal>
 #include <stdexcept>
 
@@ -37,6 +39,26 @@ class StopOnSignal {
  private:
   struct sigaction previous_int_ {}, previous_term_ {};  // the handlers replaced
 };
+
+/// For the work that is all or nothing (a single `find`, `plot`): while an EndOnSignal
+/// lives (and no StopOnSignal inside it), SIGINT, SIGTERM and SIGHUP remove the temporary
+/// of every output file being written and then end the process as the signal's default
+/// action does, so that even a run killed while writing leaves no temporary behind.
+class EndOnSignal {
+ public:
+  EndOnSignal();   ///< installs the handlers
+  ~EndOnSignal();  ///< restores the handlers it replaced
+  EndOnSignal(const EndOnSignal&) = delete;
+  EndOnSignal& operator=(const EndOnSignal&) = delete;
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {}, previous_hup_ {};  // the handlers replaced
+};
+
+/// The child process the command is waiting for (gnuplot drawing into a temporary), 0 for
+/// none. A signal that ends the process kills and reaps it first, so that it cannot
+/// create a temporary again after the handler removed it.
+void set_running_child(pid_t pid) noexcept;
 
 /// Thrown by a command that was interrupted with nothing finished worth writing; main
 /// reports it and exits with StopOnSignal::exit_code().
