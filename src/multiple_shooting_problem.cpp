@@ -146,7 +146,10 @@ bool MultipleShootingProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd
       const int next = state_index(next_k, next_j), next_dim = segment_dim(next_k, next_j);
       // d/d tau_k of the segment end: the segment lasts tau_k / N.
       const Eigen::VectorXd dx_dtau = end.f / segments_;
-      const Eigen::MatrixXd Phi = dstart.size() ? Eigen::MatrixXd(end.Phi * dstart) : end.Phi;
+      // Without a Jacobian the segment has no Phi (and dstart holds nothing): no product.
+      const Eigen::MatrixXd Phi = !jacobian        ? Eigen::MatrixXd()
+                                  : dstart.size() ? Eigen::MatrixXd(end.Phi * dstart)
+                                                  : end.Phi;
       if (last && guards_) {
         Eigen::RowVectorXd gx(nk);
         c[row] = model_.guard(k, end.x.data(), p_.data(), jacobian ? gx.data() : nullptr, nullptr);

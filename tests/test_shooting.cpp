@@ -190,8 +190,8 @@ TEST(Shooting, ReferenceObjectiveAndGradient) {
   ref.state = vec({0.2, 0.4, -0.2, -0.016});
   ref.period = 3.1;
   ref.weight = 2.0;
-  const MultipleShootingProblem nlp(*builtin("simplest"), vec({0.009}), 3, IntegratorOptions{},
-                                    1e-3, 30.0, ref);
+  const auto model = builtin("simplest");  // the problem keeps a reference to it
+  const MultipleShootingProblem nlp(*model, vec({0.009}), 3, IntegratorOptions{}, 1e-3, 30.0, ref);
   const Eigen::VectorXd z = nlp.initial_point(long_gait(), {3.9});
   Eigen::VectorXd grad;
   nlp.objective_gradient(z, grad);

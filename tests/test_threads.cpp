@@ -34,11 +34,14 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 template <class Derived>
 bool same_bits(const Eigen::DenseBase<Derived>& a, const Eigen::DenseBase<Derived>& b) {
   using Scalar = typename Derived::Scalar;
+  // An empty matrix has no data (nullptr), which memcmp may not be given even for 0 bytes.
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.derived().data(), b.derived().data(), sizeof(Scalar) * a.size()) == 0;
+         (a.size() == 0 ||
+          std::memcmp(a.derived().data(), b.derived().data(), sizeof(Scalar) * a.size()) == 0);
 }
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0);
 }
 
 // A result reduced to what must not depend on threads (everything but the timings).
