@@ -74,7 +74,10 @@ void BasinSpec::validate(const ModelInfo& info) const {
   if (first.coordinate == second.coordinate)
     throw InvalidInput("basin grid: both axes are " + info.state_names[first.coordinate] +
                        "; accepted: two different coordinates");
-  for (const auto& [coordinate, value] : fixed) {
+  for (const auto& entry : fixed) {
+    // Plain names, not a structured binding: C++17 lambdas cannot capture those (clang).
+    const int coordinate = entry.first;
+    const double value = entry.second;
     with_prefix("basin fixed coordinate", [&] { check_free_coordinate(info, coordinate); });
     const std::string& name = info.state_names[coordinate];
     if (coordinate == first.coordinate || coordinate == second.coordinate)

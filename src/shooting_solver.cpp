@@ -3,8 +3,12 @@
 #include <IpIpoptApplication.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <mutex>
@@ -216,6 +220,39 @@ std::mutex& ipopt_mutex() {
   return mutex;
 }
 
+// Ipopt's error messages, kept in a string. Not Ipopt's StreamJournal: that formats each
+// message with vsprintf into a fixed buffer, which a 5 MB option name or value (echoed in
+// "Tried to set Option: ...") overflowed (a segfault found by the hostile-input check).
+class ErrorsJournal : public Ipopt::Journal {
+ public:
+  ErrorsJournal() : Ipopt::Journal("gaitcycle_errors", Ipopt::J_ERROR) {}
+  const std::string& text() const { return text_; }
+
+ private:
+  // Enough for every message Ipopt has; the rest of a longer one is dropped.
+  static constexpr std::size_t kMaxBytes = 1 << 16;
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    append(str, std::strlen(str));
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format, va_list ap) override {
+    char buffer[4096];
+    va_list copy;
+    va_copy(copy, ap);
+    const int needed = std::vsnprintf(buffer, sizeof buffer, format, copy);
+    va_end(copy);
+    if (needed < 0) return;
+    if (static_cast<std::size_t>(needed) < sizeof buffer) return append(buffer, static_cast<std::size_t>(needed));
+    std::string big(static_cast<std::size_t>(needed) + 1, '\0');
+    std::vsnprintf(big.data(), big.size(), format, ap);
+    append(big.data(), static_cast<std::size_t>(needed));
+  }
+  void FlushBufferImpl() override {}
+  void append(const char* text, std::size_t size) {
+    if (text_.size() < kMaxBytes) text_.append(text, std::min(size, kMaxBytes - text_.size()));
+  }
+  std::string text_;
+};
+
 // An IpoptApplication that never writes to standard output: its console journal (what
 // print_level > 0 shows) goes to standard error, so --json output stays parseable, and its
 // error messages are also kept in `errors`, for the message when it rejects an option.
@@ -223,16 +260,15 @@ class QuietIpopt {
  public:
   explicit QuietIpopt(bool console) : app_(new Ipopt::IpoptApplication(/*create_console_out=*/false)) {
     if (console) app_->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
-    Ipopt::SmartPtr<Ipopt::StreamJournal> errors = new Ipopt::StreamJournal("gaitcycle_errors", Ipopt::J_ERROR);
-    errors->SetOutputStream(&errors_);
-    app_->Jnlst()->AddJournal(Ipopt::GetRawPtr(errors));
+    errors_ = new ErrorsJournal;
+    app_->Jnlst()->AddJournal(Ipopt::GetRawPtr(errors_));
   }
   Ipopt::IpoptApplication& operator*() { return *app_; }
   Ipopt::IpoptApplication* operator->() { return Ipopt::GetRawPtr(app_); }
   Ipopt::SmartPtr<Ipopt::IpoptApplication>& app() { return app_; }
   /// Ipopt's error messages so far, on one line, bounded.
   std::string errors() const {
-    std::string text = errors_.str();
+    std::string text = errors_->text();
     // "Exception of type: OPTION_INVALID in file ... at line 321: Exception message: WHY"
     const std::string kWhy = "Exception message: ";
     if (text.find(kWhy) != std::string::npos) text = text.substr(text.find(kWhy) + kWhy.size());
@@ -243,8 +279,8 @@ class QuietIpopt {
   }
 
  private:
-  std::ostringstream errors_;  // outlives the journal: declared before app_
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<ErrorsJournal> errors_;  // also held by app_'s journalist
 };
 
 // Applies gaitcycle's defaults, then the user's options; throws InvalidInput naming the
