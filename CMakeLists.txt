@@ -24,6 +24,13 @@ option(GAITCYCLE_IPOPT_WALL_CLOCK "Replace Ipopt's getrusage clocks by the stead
 option(GAITCYCLE_STATIC_CLI
   "Link Ipopt, MUMPS, LAPACK, BLAS, the Fortran and C++ runtimes into the gaitcycle tool (static gaitcycle only)"
   ${GAITCYCLE_IS_TOP_LEVEL})
+# The Python bindings (python/): AUTO builds them in gaitcycle's own build when pybind11 and
+# a Python with numpy are found (python/CMakeLists.txt says which interpreter), ON insists
+# (also as a subproject), OFF never.
+set(GAITCYCLE_PYTHON AUTO CACHE STRING
+  "Build the Python bindings: AUTO (at top level, when pybind11 and numpy are found), ON or OFF")
+set_property(CACHE GAITCYCLE_PYTHON PROPERTY STRINGS AUTO ON OFF)
+option(GAITCYCLE_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz)" OFF)
 # BUILD_SHARED_LIBS (CMake's own switch, default OFF) chooses shared libraries.
 
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_BUILD_CLI)
@@ -60,6 +67,8 @@ find_package(Threads REQUIRED)               # private: the basin's worker threa
 # Core library: model-agnostic (hybrid model interface, simulation, step map, solvers).
 add_library(gaitcycle
   src/format.cpp
+  src/echo.cpp
+  src/schema.cpp
   src/option_checks.cpp
   src/parameters.cpp
   src/model_registry.cpp
@@ -67,7 +76,9 @@ add_library(gaitcycle
   src/simulation.cpp
   src/stability.cpp
   src/newton.cpp
+  src/input_file.cpp
   src/problem.cpp
+  src/continuation_steps.cpp
   src/multiple_shooting_problem.cpp
   src/shooting_solver.cpp
   src/gait_search.cpp
@@ -107,6 +118,7 @@ add_library(gaitcycle_walkers
   problems/walkers/make_compass.cpp
   problems/walkers/make_curved.cpp
   problems/walkers/make_flat.cpp
+  problems/walkers/make_kneed.cpp
 )
 add_library(gaitcycle::walkers ALIAS gaitcycle_walkers)
 target_include_directories(gaitcycle_walkers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/problems/walkers)
@@ -125,6 +137,7 @@ if(GAITCYCLE_BUILD_CLI)
   add_executable(gaitcycle_cli
     src/cli/main.cpp
     src/cli/cli_common.cpp
+    src/cli/output_path.cpp
     src/cli/report.cpp
     src/cli/find_command.cpp
     src/cli/find_cycle.cpp
@@ -185,6 +198,19 @@ endif()
 if(GAITCYCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After the libraries, the CLI and enable_testing(): the bindings build PIC copies of the
+# libraries from their targets' properties, and their tests run the CLI.
+if(GAITCYCLE_PYTHON STREQUAL "AUTO")
+  if(GAITCYCLE_IS_TOP_LEVEL)
+    add_subdirectory(python)
+  endif()
+elseif(GAITCYCLE_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(GAITCYCLE_FUZZ OR GAITCYCLE_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(GAITCYCLE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -74,7 +74,10 @@ void BasinSpec::validate(const ModelInfo& info) const {
   if (first.coordinate == second.coordinate)
     throw InvalidInput("basin grid: both axes are " + info.state_names[first.coordinate] +
                        "; accepted: two different coordinates");
-  for (const auto& [coordinate, value] : fixed) {
+  for (const auto& entry : fixed) {
+    // Plain names, not a structured binding: C++17 lambdas cannot capture those (clang).
+    const int coordinate = entry.first;
+    const double value = entry.second;
     with_prefix("basin fixed coordinate", [&] { check_free_coordinate(info, coordinate); });
     const std::string& name = info.state_names[coordinate];
     if (coordinate == first.coordinate || coordinate == second.coordinate)
@@ -167,7 +170,7 @@ BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
   // One flag per point, each written by the one thread that computes it; read after join.
   std::vector<char> finished(run.part_size, 0);
   const auto start = std::chrono::steady_clock::now();
-  detail::run_work_items(run.part_size, options.threads, options.stop, [&](long k) {
+  detail::run_work_items(run.part_size, options.threads, options.should_stop, [&](long k) {
     Eigen::VectorXd x0(info.state_dim());
     BasinPoint& point = run.points[k];
     if (basin_start_state(model, p, fixed_point, spec, options.shard.point(k), x0)) {

@@ -34,9 +34,9 @@
 //    (its stages 13 and 1, evaluated anyway: FSAL), e.g. for a guard's rate;
 //  - calc_state(t, out, count): the interpolant of the first count components only.
 //
-// Failures throw std::runtime_error (naming the time and the step number): the step size
-// below 16 eps |t| (or not finite), or more than kMaxConsecutiveRejections rejections in a
-// row.
+// Failures throw boost::numeric::odeint::odeint_error (a std::runtime_error, what odeint's
+// own steppers throw; it names the time and the step number): the step size below
+// 16 eps |t| (or not finite), or more than kMaxConsecutiveRejections rejections in a row.
 //
 // State: std::vector<double>, std::array<double, N>, or any vector with operator[] and
 // size() (and resize() if dynamic; sized at initialize). do_step and calc_state allocate
@@ -48,6 +48,7 @@
 // const, physically mutable).
 
 #include <algorithm>
+#include <boost/numeric/odeint/util/odeint_error.hpp>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -533,8 +534,8 @@ class Dop853DenseOutput {
   }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("DOP853 failed at t = " + format(t_) + ", step " +
-                             std::to_string(accepted_steps_ + 1) + ": " + what);
+    throw boost::numeric::odeint::odeint_error("DOP853 failed at t = " + format(t_) + ", step " +
+                                               std::to_string(accepted_steps_ + 1) + ": " + what);
   }
 
   // dop853.f, loops 62, 51-53 and 63, for the last accepted step [t_old_, t_] of size

@@ -6,6 +6,8 @@
 #include <boost/random/sobol.hpp>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <nlopt.hpp>
@@ -14,7 +16,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/newton.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 #include "work_pool.hpp"
 
 namespace gaitcycle {
@@ -87,6 +89,21 @@ class Defect {
     return (step.x_end - x_).squaredNorm();
   }
 
+  /// operator() for NLopt, whose C++ wrapper would turn any exception into its own
+  /// failure: a model's exception is kept here (and NLopt stopped) for rethrow_model_error.
+  double from_nlopt(const double* u) {
+    try {
+      return (*this)(u);
+    } catch (...) {
+      if (!model_error_) model_error_ = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  }
+  /// After an NLopt run: the model's exception, if it threw one, reaches the caller.
+  void rethrow_model_error() const {
+    if (model_error_) std::rethrow_exception(model_error_);
+  }
+
   int evaluations = 0;
   int falls = 0;
   static constexpr double kFallPenalty = 1e2;
@@ -97,10 +114,11 @@ class Defect {
   const Eigen::VectorXd& p_;
   const IntegratorOptions& integrator_;
   Eigen::VectorXd x_;
+  std::exception_ptr model_error_;
 };
 
 double nlopt_objective(unsigned, const double* z, double*, void* data) {
-  return (*static_cast<Defect*>(data))(z);
+  return static_cast<Defect*>(data)->from_nlopt(z);
 }
 
 // One local minimisation from z (in place); returns the defect at the end.
@@ -121,6 +139,7 @@ double local_search(nlopt::algorithm algorithm, Defect& defect, const std::vecto
   try {
     opt.optimize(z, value);
   } catch (const std::exception&) {
+    defect.rethrow_model_error();
     // NLopt's roundoff-limited and forced stops still leave its best point in z.
     value = defect(z.data());
   }
@@ -154,22 +173,27 @@ SearchAlgorithm parse_search_algorithm(const std::string& name) {
 }
 
 void SearchOptions::validate(int state_dim) const {
-  constexpr const char* kGroup = "search";
   if (lower.size() != upper.size() ||
       (!lower.empty() && static_cast<int>(lower.size()) != state_dim))
-    throw InvalidInput("search option 'lower'/'upper': both must have " +
-                       std::to_string(state_dim) + " entries (or both be empty)");
-  for (std::size_t i = 0; i < lower.size(); ++i)
-    if (!(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] < upper[i]))
-      throw InvalidInput("search option 'lower'/'upper' entry " + std::to_string(i) + " = [" +
-                         format_number(lower[i]) + ", " + format_number(upper[i]) +
-                         "]: must be finite with lower < upper");
-  require_integer_in(kGroup, "starts", starts, 1, 100000);
-  require_integer_in(kGroup, "threads", threads, 0, 1024);
-  require_integer_in(kGroup, "local_evaluations", local_evaluations, 1, 1000000);
-  require_integer_in(kGroup, "global_evaluations", global_evaluations, 1, 10000000);
-  require_positive(kGroup, "candidate_defect", candidate_defect);
-  require_positive(kGroup, "duplicate_tolerance", duplicate_tolerance);
+    schema::reject("search.lower", std::to_string(lower.size()) + " numbers",
+                   std::to_string(state_dim) + " numbers, as many as search.upper (" +
+                       std::to_string(upper.size()) + "), or both empty");
+  for (std::size_t i = 0; i < lower.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    schema::check("search.lower" + at, lower[i], schema::RealRule{});
+    schema::check("search.upper" + at, upper[i], schema::RealRule{});
+    if (!(lower[i] < upper[i]))
+      schema::reject("search.lower" + at, format_number(lower[i]),
+                     "< search.upper" + at + " (" + format_number(upper[i]) + ")");
+  }
+  using schema::check;
+  check("search.starts", std::int64_t{starts}, limits::kSearchStarts);
+  check("search.threads", std::int64_t{threads}, limits::kSearchThreads);
+  check("search.local_evaluations", std::int64_t{local_evaluations}, limits::kLocalEvaluations);
+  check("search.global_evaluations", std::int64_t{global_evaluations}, limits::kGlobalEvaluations);
+  check("search.candidate_defect", candidate_defect, limits::kCandidateDefect);
+  check("search.duplicate_tolerance", duplicate_tolerance, limits::kDuplicateTolerance);
+  check("search.max_seconds", max_seconds, limits::kMaxSeconds);
 }
 
 SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
@@ -193,6 +217,15 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
   const auto start = std::chrono::steady_clock::now();
   SearchResult result;
   Defect defect(model, space, p, integrator);
+  // Whether to stop before the next unit of work (a start, a global evaluation, a polish).
+  auto must_stop = [&] {
+    if (!result.interrupted && options.should_stop && options.should_stop()) result.interrupted = true;
+    if (!result.interrupted && !result.time_limit_reached &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+            options.max_seconds)
+      result.time_limit_reached = true;
+    return result.interrupted || result.time_limit_reached;
+  };
   {
     // A region without states (the walkers' at a level or uphill slope, where the slope
     // supplies no energy) holds no gait: say so instead of searching nothing.
@@ -265,7 +298,13 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
         int evaluations = 0, falls = 0;
       };
       std::vector<StartOutcome> outcomes(starts.size());
-      detail::run_work_items(options.starts, search_threads(options), nullptr, [&](long s) {
+      // must_stop updates `result`: the workers ask it under a lock.
+      std::mutex stop_mutex;
+      auto stop_starts = [&] {
+        const std::lock_guard<std::mutex> lock(stop_mutex);
+        return must_stop();
+      };
+      detail::run_work_items(options.starts, search_threads(options), stop_starts, [&](long s) {
         StartOutcome& o = outcomes[static_cast<std::size_t>(s)];
         std::vector<double> u = starts[static_cast<std::size_t>(s)];
         // Newton straight from the start first: unstable gaits have small, steep basins
@@ -318,10 +357,12 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       struct Recorder {
         Defect* defect;
         std::vector<std::pair<std::vector<double>, double>> points;
-      } recorder{&defect, {}};
+        std::function<bool()> must_stop;
+      } recorder{&defect, {}, must_stop};
       auto recording = [](unsigned m, const double* z, double*, void* data) {
         auto* r = static_cast<Recorder*>(data);
-        const double v = (*r->defect)(z);
+        if (r->must_stop()) throw nlopt::forced_stop();  // NLopt's C++ wrapper stops cleanly
+        const double v = r->defect->from_nlopt(z);
         if (v < 1e-6) {  // keep one point per cluster: nearby points polish to the same gait
           bool near = false;
           for (const auto& [q, qv] : r->points) {
@@ -346,6 +387,7 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       try {
         opt.optimize(u, value);
       } catch (const std::exception&) {
+        defect.rethrow_model_error();  // else NLopt's own stops: its points are kept
       }
       result.local_searches = 1;
       keep_if_small(u, value);
@@ -385,6 +427,9 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
     shooting.ipopt.emplace_back("max_iter", kPolishIterations);
   for (const Candidate& candidate : minima) {
     const Eigen::VectorXd& x0 = candidate.x;
+    // Once stopped, only the starts Newton already converged from are kept (sorted first,
+    // defect 0): confirming one is a single Newton iteration, any other polish a solve.
+    if (candidate.value > 0.0 && must_stop()) break;
     if (known(x0, 1e-5)) {
       ++result.duplicates;
       continue;
@@ -445,7 +490,13 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
                             std::to_string(result.polished) + " polished (" +
                             std::to_string(result.polish_failures) + " failed), " +
                             std::to_string(result.duplicates) + " duplicates";
-  result.message = (result.gaits.empty() ? std::string("no period-one gait found: ")
+  const std::string stopped =
+      result.interrupted ? "interrupted: "
+      : result.time_limit_reached
+          ? "stopped at the time limit (search.max_seconds = " + format_number(options.max_seconds) + "): "
+          : "";
+  result.message = stopped +
+                   (result.gaits.empty() ? std::string("no period-one gait found: ")
                                          : std::to_string(result.gaits.size()) +
                                                " period-one gait(s) found: ") +
                    stats;

@@ -6,15 +6,22 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <mutex>
 
+#include <sstream>
+
+#include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
 #include "ipopt_clock.hpp"
-#include "option_checks.hpp"
+#include "limits.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -38,6 +45,7 @@ class ShootingTnlp : public Ipopt::TNLP {
     z_ = start_;
     valid_ = false;
     error_.clear();
+    model_error_ = nullptr;
     violation_ = 0.0;
     iterations_ = 0;
   }
@@ -133,6 +141,14 @@ class ShootingTnlp : public Ipopt::TNLP {
     iterations_ = ip_data ? ip_data->iter_count() : 0;
   }
 
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !model_error_;
+  }
+
+  /// The exception a model threw during the solve, if any.
+  std::exception_ptr model_error() const { return model_error_; }
   const Eigen::VectorXd& solution() const { return z_; }
   double violation() const { return violation_; }
   int iterations() const { return iterations_; }
@@ -157,7 +173,14 @@ class ShootingTnlp : public Ipopt::TNLP {
   bool update(Index n, const Number* x, bool new_x) {
     if (!new_x && valid_) return true;
     jac_.resize(problem().jacobian_rows().size());
-    valid_ = problem().evaluate(point(n, x), c_, jac_.data(), &error_);
+    try {
+      valid_ = problem().evaluate(point(n, x), c_, jac_.data(), &error_);
+    } catch (...) {
+      // Ipopt would report a model's exception as its own failure: keep it, stop Ipopt
+      // (intermediate_callback) and rethrow it to the caller after the solve.
+      if (!model_error_) model_error_ = std::current_exception();
+      valid_ = false;
+    }
     return valid_;
   }
 
@@ -166,6 +189,7 @@ class ShootingTnlp : public Ipopt::TNLP {
   std::vector<double> jac_;
   bool valid_ = false;
   std::string error_;
+  std::exception_ptr model_error_;
   double violation_ = 0.0;
   int iterations_ = 0;
 };
@@ -195,24 +219,20 @@ const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
   return "Unknown";
 }
 
-void set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOptionValue& value) {
-  bool ok = false;
-  std::string text;
-  if (const int* i = std::get_if<int>(&value)) {
-    ok = list.SetIntegerValue(name, *i);
-    text = std::to_string(*i);
+// The text of an option's value, for messages.
+std::string value_text(const IpoptOptionValue& value) {
+  if (const int* i = std::get_if<int>(&value)) return std::to_string(*i);
+  if (const double* d = std::get_if<double>(&value)) return format_number(*d);
+  return echo_text(std::get<std::string>(value));
+}
+
+// Sets one option; false if Ipopt rejects it (it says why on its error journal).
+bool set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOptionValue& value) {
+  if (const int* i = std::get_if<int>(&value))
     // Ipopt is strict about types: an integer given for a numeric option is fine too.
-    if (!ok) ok = list.SetNumericValue(name, *i);
-  } else if (const double* d = std::get_if<double>(&value)) {
-    ok = list.SetNumericValue(name, *d);
-    text = format_number(*d);
-  } else {
-    text = std::get<std::string>(value);
-    ok = list.SetStringValue(name, text);
-  }
-  if (!ok)
-    throw InvalidInput("ipopt option '" + name + "' = " + text +
-                       ": rejected by Ipopt (unknown option, wrong type or out of range)");
+    return list.SetIntegerValue(name, *i) || list.SetNumericValue(name, *i);
+  if (const double* d = std::get_if<double>(&value)) return list.SetNumericValue(name, *d);
+  return list.SetStringValue(name, std::get<std::string>(value));
 }
 
 // What one Ipopt solve returns.
@@ -235,6 +255,109 @@ struct IpoptRun {
 std::mutex& ipopt_mutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// Ipopt's error messages, kept in a string. Not Ipopt's StreamJournal: that formats each
+// message with vsprintf into a fixed buffer, which a 5 MB option name or value (echoed in
+// "Tried to set Option: ...") overflowed (a segfault found by the hostile-input check).
+class ErrorsJournal : public Ipopt::Journal {
+ public:
+  ErrorsJournal() : Ipopt::Journal("gaitcycle_errors", Ipopt::J_ERROR) {}
+  const std::string& text() const { return text_; }
+  void clear() { text_.clear(); }
+
+ private:
+  // Enough for every message Ipopt has; the rest of a longer one is dropped.
+  static constexpr std::size_t kMaxBytes = 1 << 16;
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override {
+    append(str, std::strlen(str));
+  }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* format, va_list ap) override {
+    char buffer[4096];
+    va_list copy;
+    va_copy(copy, ap);
+    const int needed = std::vsnprintf(buffer, sizeof buffer, format, copy);
+    va_end(copy);
+    if (needed < 0) return;
+    if (static_cast<std::size_t>(needed) < sizeof buffer) return append(buffer, static_cast<std::size_t>(needed));
+    std::string big(static_cast<std::size_t>(needed) + 1, '\0');
+    std::vsnprintf(big.data(), big.size(), format, ap);
+    append(big.data(), static_cast<std::size_t>(needed));
+  }
+  void FlushBufferImpl() override {}
+  void append(const char* text, std::size_t size) {
+    if (text_.size() < kMaxBytes) text_.append(text, std::min(size, kMaxBytes - text_.size()));
+  }
+  std::string text_;
+};
+
+// An IpoptApplication that never writes to standard output: its console journal (what
+// print_level > 0 shows) goes to standard error, so --json output stays parseable, and its
+// error messages are also kept in `errors`, for the message when it rejects an option.
+// Its clones share the journalist, and so both journals.
+class QuietIpopt {
+ public:
+  explicit QuietIpopt(bool console) : app_(new Ipopt::IpoptApplication(/*create_console_out=*/false)) {
+    if (console) app_->Jnlst()->AddFileJournal("console", "stderr", Ipopt::J_ITERSUMMARY);
+    errors_ = new ErrorsJournal;
+    app_->Jnlst()->AddJournal(Ipopt::GetRawPtr(errors_));
+  }
+  Ipopt::IpoptApplication& operator*() { return *app_; }
+  Ipopt::IpoptApplication* operator->() { return Ipopt::GetRawPtr(app_); }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app() { return app_; }
+  void clear_errors() { errors_->clear(); }
+  /// Ipopt's error messages so far, on one line, bounded.
+  std::string errors() const {
+    std::string text = errors_->text();
+    // "Exception of type: OPTION_INVALID in file ... at line 321: Exception message: WHY"
+    const std::string kWhy = "Exception message: ";
+    if (text.find(kWhy) != std::string::npos) text = text.substr(text.find(kWhy) + kWhy.size());
+    for (char& c : text)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return echo_plain(text, 2 * kEchoLimit);
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<ErrorsJournal> errors_;  // also held by app_'s journalist
+};
+
+// Applies gaitcycle's defaults, then the user's options, to `list`; throws InvalidInput
+// naming the first one Ipopt rejects (its reasons from `messages`' error journal).
+void configure(Ipopt::OptionsList& list, const QuietIpopt& messages,
+               const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
+  // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
+  // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
+  set_option(list, "tol", 1e-12);
+  set_option(list, "constr_viol_tol", 1e-12);
+  set_option(list, "acceptable_tol", 1e-9);
+  set_option(list, "acceptable_constr_viol_tol", 1e-9);
+  set_option(list, "max_iter", 200);
+  // Bounded work: a solve takes milliseconds; this stops a pathological one.
+  set_option(list, "max_cpu_time", limits::kIpoptMaxCpuSeconds);
+  set_option(list, "print_level", 0);
+  set_option(list, "sb", std::string("yes"));
+  // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
+  // less time (bench/bench_fixed_point, README).
+  set_option(list, "hessian_approximation", std::string("exact"));
+  for (const auto& [name, value] : overrides)
+    if (!set_option(list, name, value))
+      schema::reject("ipopt." + echo_plain(name, kEchoLimit), value_text(value),
+                     "an option and value Ipopt accepts (Ipopt: " + messages.errors() + ")");
+}
+
+int console_level(const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  int print_level = 0;
+  for (const auto& [name, value] : overrides)
+    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
+  return print_level;
+}
+
+// Statuses that mean the options, not the problem, are at fault.
+bool option_failure(Ipopt::ApplicationReturnStatus status) {
+  return status == Ipopt::Invalid_Option;
 }
 
 // What Ipopt builds its objects for: the NLP's structure (sizes, Jacobian and Hessian
@@ -278,7 +401,7 @@ struct CachedIpopt {
   std::string key;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<ShootingTnlp> tnlp;
-  bool solved = false;          // OptimizeTNLP has run: ReOptimizeTNLP from now on
+  bool solved = false;  // OptimizeTNLP has run: ReOptimizeTNLP from now on
   unsigned long last_use = 0;
 };
 constexpr std::size_t kCachedIpoptApplications = 8;  // e.g. both stages of several N, K
@@ -287,92 +410,170 @@ std::vector<CachedIpopt>& ipopt_cache() {
   return *cache;
 }
 
+// The application every kept one is cloned from, one per console setting (clones share
+// its registered options and journalist: registering Ipopt's options is the costly part
+// of making an application). Never destroyed, like the cache.
+QuietIpopt& ipopt_prototype(bool console) {
+  static QuietIpopt* prototypes[2] = {nullptr, nullptr};
+  QuietIpopt*& prototype = prototypes[console];
+  if (!prototype) prototype = new QuietIpopt(console);
+  return *prototype;
+}
+
 IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
                    const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
   const std::lock_guard<std::mutex> lock(ipopt_mutex());  // the cache's applications too
   (void)detail::ipopt_clock_replaced();  // keeps ipopt_clock.cpp's clocks in a static link
-  int print_level = 0;
-  for (const auto& [name, value] : overrides)
-    if (name == "print_level" && std::holds_alternative<int>(value)) print_level = std::get<int>(value);
+  QuietIpopt& prototype = ipopt_prototype(console_level(overrides) > 0);
+  prototype.clear_errors();
   Eigen::VectorXd lower, upper;
   problem.bounds(lower, upper);
   const std::string key = ipopt_key(problem, lower, upper, overrides);
-  static unsigned long uses = 0;
   std::vector<CachedIpopt>& cache = ipopt_cache();
   auto entry = std::find_if(cache.begin(), cache.end(),
                             [&](const CachedIpopt& c) { return c.key == key; });
   if (entry == cache.end()) {
+    CachedIpopt made;
+    made.key = key;
+    made.app = prototype->clone();
+    // Options first: an application Ipopt refuses them for is never kept.
+    made.app->Options()->clear();
+    configure(*made.app->Options(), prototype, overrides);
+    if (made.app->Initialize() != Ipopt::Solve_Succeeded)
+      throw InvalidInput("ipopt options: rejected by Ipopt (" + prototype.errors() + ")");
+    made.tnlp = new ShootingTnlp(problem, z0);
     if (cache.size() >= kCachedIpoptApplications)
       cache.erase(std::min_element(cache.begin(), cache.end(), [](const auto& a, const auto& b) {
         return a.last_use < b.last_use;
       }));
-    // A clone of one application made once (per console setting) shares its registered
-    // options and journalist: registering Ipopt's options is the costly part of making one.
-    static auto* prototypes = new Ipopt::SmartPtr<Ipopt::IpoptApplication>[2];
-    Ipopt::SmartPtr<Ipopt::IpoptApplication>& prototype = prototypes[print_level > 0];
-    if (Ipopt::IsNull(prototype))
-      prototype = new Ipopt::IpoptApplication(/*create_console_out=*/print_level > 0);
-    CachedIpopt made;
-    made.key = key;
-    made.app = prototype->clone();
-    made.tnlp = new ShootingTnlp(problem, z0);
     cache.push_back(std::move(made));
     entry = cache.end() - 1;
+  } else {
+    // The same options, set afresh: a solve may have changed none, but Initialize reads them.
+    Ipopt::OptionsList& list = *entry->app->Options();
+    list.clear();
+    configure(list, prototype, overrides);
+    if (entry->app->Initialize() != Ipopt::Solve_Succeeded) {
+      cache.erase(entry);
+      throw InvalidInput("ipopt options: rejected by Ipopt (" + prototype.errors() + ")");
+    }
   }
+  static unsigned long uses = 0;
   entry->last_use = ++uses;
-  Ipopt::IpoptApplication& app = *entry->app;
-  Ipopt::OptionsList& list = *app.Options();
-  list.clear();  // the same options, set afresh for every solve
-  // One iteration past 1e-10 takes the (Newton-like, square) iteration to rounding level:
-  // fixed point error 5e-11 instead of 2e-10 against Garcia et al. at slope 0.009. If the
-  // integration's own noise ever stalls it, 1e-9 is accepted after Ipopt's usual 15 tries.
-  set_option(list, "tol", 1e-12);
-  set_option(list, "constr_viol_tol", 1e-12);
-  set_option(list, "acceptable_tol", 1e-9);
-  set_option(list, "acceptable_constr_viol_tol", 1e-9);
-  set_option(list, "max_iter", 200);
-  set_option(list, "print_level", 0);
-  set_option(list, "sb", std::string("yes"));
-  // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
-  // less time (bench/bench_fixed_point, README).
-  set_option(list, "hessian_approximation", std::string("exact"));
-  for (const auto& [name, value] : overrides) set_option(list, name, value);
-  IpoptRun run;
-  if (app.Initialize() != Ipopt::Solve_Succeeded) {
-    run.status = "Initialization_Failed";
-    run.z = z0;
-    cache.erase(entry);
-    return run;
-  }
   ShootingTnlp& tnlp = *entry->tnlp;
   tnlp.reset(problem, z0);
-  const Ipopt::ApplicationReturnStatus status =
-      entry->solved ? app.ReOptimizeTNLP(entry->tnlp) : app.OptimizeTNLP(entry->tnlp);
+  const Ipopt::ApplicationReturnStatus status = entry->solved
+                                                    ? entry->app->ReOptimizeTNLP(entry->tnlp)
+                                                    : entry->app->OptimizeTNLP(entry->tnlp);
   entry->solved = true;
+  IpoptRun run;
   run.status = ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   run.z = tnlp.solution();
   run.violation = tnlp.violation();
   run.iterations = tnlp.iterations();
   run.error = tnlp.last_error();
-  // After Ipopt's own failures its objects are not trusted again.
-  if (status == Ipopt::Internal_Error || status == Ipopt::Unrecoverable_Exception ||
+  const std::exception_ptr model_error = tnlp.model_error();
+  // After a model's exception or Ipopt's own failures its objects are not trusted again.
+  if (model_error || status == Ipopt::Internal_Error || status == Ipopt::Unrecoverable_Exception ||
       status == Ipopt::NonIpopt_Exception_Thrown || status == Ipopt::Insufficient_Memory ||
-      status == Ipopt::Invalid_Option)
+      option_failure(status))
     cache.erase(entry);
+  if (model_error) std::rethrow_exception(model_error);
+  if (option_failure(status))  // e.g. linear_solver ma27 where no HSL library is installed
+    throw InvalidInput("ipopt options: rejected by Ipopt (" + prototype.errors() + ")");
   return run;
+}
+
+// One variable, one constraint x = 1, no objective: the smallest problem an option check
+// can run Ipopt on (options such as linear_solver are only tried when a solve starts).
+class OneVariableTnlp : public Ipopt::TNLP {
+ public:
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = m = nnz_jac_g = 1;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index, Number* g_l, Number* g_u) override {
+    *x_l = -kIpoptInfinity;
+    *x_u = kIpoptInfinity;
+    *g_l = *g_u = 1.0;
+    return true;
+  }
+  bool get_starting_point(Index, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    *x = 0.0;
+    return true;
+  }
+  bool eval_f(Index, const Number*, bool, Number& f) override { return f = 0.0, true; }
+  bool eval_grad_f(Index, const Number*, bool, Number* g) override { return *g = 0.0, true; }
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override { return *g = *x, true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* row, Index* col,
+                  Number* values) override {
+    if (values)
+      *values = 1.0;
+    else
+      *row = *col = 0;
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*,
+              Index*, Number*) override {
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+};
+
+// Whether Ipopt accepts `options` through a whole (tiny) solve; `why` gets its errors.
+bool ipopt_accepts(const std::vector<std::pair<std::string, IpoptOptionValue>>& options,
+                   std::string* why) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
+  QuietIpopt app(/*console=*/false);
+  configure(*app->Options(), app, options);
+  if (app->Initialize() == Ipopt::Solve_Succeeded) {
+    Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new OneVariableTnlp();
+    if (!option_failure(app->OptimizeTNLP(tnlp))) return true;
+  }
+  *why = app.errors();
+  return false;
 }
 
 }  // namespace
 
 void ShootingOptions::validate() const {
-  constexpr const char* kGroup = "shooting";
-  require_integer_in(kGroup, "segments", segments, 1, 1000);
-  require_positive(kGroup, "min_phase_duration", min_phase_duration);
-  require_non_negative(kGroup, "max_phase_duration", max_phase_duration,
-                       "0: the integrator's max_phase_time");
-  require_positive(kGroup, "verify_tolerance", verify_tolerance);
-  require_positive(kGroup, "reference.weight", reference.weight);
+  using schema::check;
+  check("shooting.segments", std::int64_t{segments}, limits::kSegments);
+  check("shooting.min_phase_duration", min_phase_duration, limits::kMinPhaseDuration);
+  check("shooting.max_phase_duration", max_phase_duration, limits::kMaxPhaseDuration);
+  if (max_phase_duration > 0.0 && min_phase_duration > max_phase_duration)
+    schema::reject("shooting.min_phase_duration", format_number(min_phase_duration),
+                   "<= shooting.max_phase_duration (" + format_number(max_phase_duration) + ")");
+  check("shooting.verify_tolerance", verify_tolerance, limits::kVerifyTolerance);
+  if (reference.period) check("shooting.reference.period", *reference.period, limits::kReferencePeriod);
+  if (reference.state)
+    for (Eigen::Index i = 0; i < reference.state->size(); ++i)
+      check("shooting.reference.state[" + std::to_string(i) + "]", (*reference.state)[i],
+            schema::RealRule{});
+  check("shooting.reference.weight", reference.weight, limits::kReferenceWeight);
+  for (const auto& [name, value] : ipopt)
+    if (const double* d = std::get_if<double>(&value))
+      check("ipopt." + name, *d, schema::RealRule{});
+}
+
+void check_ipopt_options(const std::vector<std::pair<std::string, IpoptOptionValue>>& options) {
+  if (options.empty()) return;
+  std::string why;
+  if (ipopt_accepts(options, &why)) return;  // configure() names an option Ipopt rejects at once
+  // Rejected only when the solve started (e.g. linear_solver ma27 without HSL): find which.
+  for (const auto& option : options) {
+    std::string alone;
+    if (!ipopt_accepts({option}, &alone))
+      schema::reject("ipopt." + echo_plain(option.first, kEchoLimit), value_text(option.second),
+                     "an option and value Ipopt can use (Ipopt: " + alone + ")");
+  }
+  throw InvalidInput("ipopt: these options together are rejected by Ipopt (" + why + ")");
 }
 
 const char* to_string(ShootingStatus status) {
@@ -494,6 +695,10 @@ void check_solve_inputs(const HybridModel& model, const Eigen::VectorXd& guess,
                         const IntegratorOptions& integrator) {
   options.validate();
   integrator.validate();
+  if (options.max_phase_duration == 0.0 && options.min_phase_duration >= integrator.max_phase_time)
+    schema::reject("shooting.min_phase_duration", format_number(options.min_phase_duration),
+                   "< integrator.max_phase_time (" + format_number(integrator.max_phase_time) +
+                       "), the upper bound when shooting.max_phase_duration is 0");
   check_dimensions(model, guess, p, "guess state");
 }
 
@@ -529,8 +734,8 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
   if (!probe.completed()) {
     ShootingResult result;
     result.status = ShootingStatus::kGuessFailed;
-    result.message = "the guess does not complete a step, so its period is unknown (give a "
-                     "period guess): " + probe.message;
+    result.message = "the guess falls (its step does not complete), so it has no period to "
+                     "start from (give a period guess): " + probe.message;
     result.x = guess;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

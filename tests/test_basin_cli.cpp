@@ -129,7 +129,7 @@ TEST(BasinCli, MergeRefusesIncompleteOrForeignParts) {
     f << "# interrupted: 5 of 240 points\n";
   }
   expect_merge_error(p0 + " " + cut, "(interrupted: 5 of 240 points): rerun that shard");
-  expect_merge_error(p0 + " " + temp_path("missing.csv"), "cannot read this file");
+  expect_merge_error(p0 + " " + temp_path("missing.csv"), "missing.csv: cannot open this basin part (CSV)");
   for (const std::string& path : {p0, p1, other, cut}) std::remove(path.c_str());
 }
 
@@ -146,42 +146,42 @@ TEST(BasinCli, BadFlagsAreOneLineAndExitTwo) {
     EXPECT_FALSE(std::ifstream(out).good()) << args << ": no file after an error";
   };
   expect_error(base + " --grid theta_st=0.1:0.2:10",
-               "--grid given 1 times; accepted: exactly two");
+               "--grid: given 1 time(s): must be given exactly twice");
   expect_error(base + " --grid phi=0.1:0.5:10" + grid2,
-               "--grid 'phi=0.1:0.5:10': phi is fixed by the section");
+               "--grid = \"phi=0.1:0.5:10\": phi is fixed by the section");
   expect_error(base + " --grid knee=0.1:0.5:10" + grid2,
-               "'knee' is not a state of model 'simplest'; accepted: NAME=LO:HI:N with NAME one "
-               "of theta_st, theta_st_dot, phi_dot");
+               "--grid = \"knee=0.1:0.5:10\": NAME must be a free state coordinate of simplest: "
+               "theta_st, theta_st_dot or phi_dot");
   expect_error(base + " --grid theta_st=0.3:0.1:10" + grid2,
-               "--grid 'theta_st=0.3:0.1:10': LO = 0.3, HI = 0.1; accepted: finite LO < HI");
+               "--grid theta_st HI = 0.1: must be a number > 0.3");
   expect_error(base + " --grid theta_st=0.1:0.3:0" + grid2,
-               "--grid 'theta_st=0.1:0.3:0': N = '0'; accepted: an integer in [1, 10000]");
-  expect_error(base + " --grid theta_st=0.1:0.3:2.5" + grid2, "N = '2.5'");
-  expect_error(base + " --grid theta_st=0.1:0.3:10001" + grid2, "N = '10001'");
-  expect_error(base + " --grid theta_st=0.1:inf:10" + grid2, "HI: 'inf' is not a finite number");
-  expect_error(base + " --grid theta_st=0.1:0.3" + grid2, "accepted: NAME=LO:HI:N");
+               "--grid theta_st N = 0: must be an integer in [1, 10000]");
+  expect_error(base + " --grid theta_st=0.1:0.3:2.5" + grid2, "--grid theta_st N = 2.5: must be an integer");
+  expect_error(base + " --grid theta_st=0.1:0.3:10001" + grid2, "--grid theta_st N = 10001: must be an integer in [1, 10000]");
+  expect_error(base + " --grid theta_st=0.1:inf:10" + grid2, "--grid theta_st HI = \"inf\": must be a number > 0.1");
+  expect_error(base + " --grid theta_st=0.1:0.3" + grid2, "--grid = \"theta_st=0.1:0.3\": must be NAME=LO:HI:N");
   expect_error(base + " --grid theta_st_dot=-0.5:-0.1:4" + grid2,
                "theta_st_dot is already the first axis");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --fix theta_st_dot=1",
-               "--fix 'theta_st_dot=1': theta_st_dot is a grid axis");
+               "--fix = \"theta_st_dot=1\": theta_st_dot is a grid axis");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --fix phi=1",
-               "--fix 'phi=1': phi is fixed by the section");
+               "--fix = \"phi=1\": phi is fixed by the section");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --fix phi_dot=x",
-               "--fix 'phi_dot=x': VALUE: 'x' is not a finite number");
+               "--fix phi_dot = \"x\": must be a finite number");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --shard 3/3",
-               "--shard '3/3': accepted: I/N with integers 0 <= I < N");
-  expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --shard 1", "--shard '1'");
+               "--shard I = 3: must be an integer in [0, 2] (0 <= I < N)");
+  expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --shard 1", "--shard = \"1\": must be I/N with integers 0 <= I < N");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --steps 0",
-               "--steps '0': accepted: an integer in [1, 100000]");
+               "--steps = 0: must be an integer in [1, 100000]");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --tolerance -1",
-               "--tolerance '-1': accepted: a finite number > 0");
+               "--tolerance = -1: must be a number > 0");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --tolerance 1e-14",
-               "--tolerance 1e-14: walks cannot settle closer to this gait than about");
+               "--tolerance = 1e-14: must be above 8.9e-11: walks cannot settle closer to this gait than about");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --threads 0",
-               "--threads '0': accepted: an integer in [1, 1024]");
+               "--threads = 0: must be an integer in [1, 1024]");
   expect_error("basin " + problem("simplest.json") + " --grid theta_st=0.1:0.3:10" + grid2 +
                    " --out " + temp_path("basin.json"),
-               "the basin is a table; accepted: a .csv file");
+               "the basin is a table: must end in .csv");
   expect_error("basin " + problem("simplest.json") + " --grid theta_st=0.1:0.3:10" + grid2,
                "--out is required");
 }

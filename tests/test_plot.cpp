@@ -148,6 +148,35 @@ TEST_F(Plot, AnglesStartAtTheFixedPointFindReports) {
   expect_redrawn_identically(dir, "angles.png");
 }
 
+TEST_F(Plot, PhasesOfTheirOwnSizeAreDrawnByName) {
+  // The kneed walker's free-knee phase has 6 coordinates, its section 4: every sample and
+  // event is written in the section's columns by name (theta_st_dot is the section's
+  // third coordinate but the unlocked phase's fourth, after theta_shank).
+  const auto found = json_of(run("find " + problem("kneed_hsu_chen.json") + " --json"));
+  const std::string dir = fresh_dir("kneed_angles");
+  const CliRun r = run("plot angles " + problem("kneed_hsu_chen.json") + " --out " + dir + "/angles.png");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const DataSets data = read_data(dir + "/angles.dat");
+  ASSERT_EQ(data.size(), 2u);
+  const DataRow& first = data[0].front();
+  ASSERT_EQ(first.fields.size(), 7u) << "time step phase + the section's 4 coordinates";
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_NEAR(first[3 + i], found["fixed_point"][i].get<double>(), 1e-12) << i;
+  // Two events per step (knee strike, heel strike); the heel strike lands on the section:
+  // theta_thigh+ = -theta_st+.
+  ASSERT_EQ(data[1].size(), 6u);
+  const DataRow& heel = data[1][1];
+  EXPECT_EQ(heel[2], 1.0) << "phase locked";
+  EXPECT_NEAR(heel[3 + 4 + 1], -heel[3 + 4 + 0], 1e-9);
+  // Its walk animates (knees drawn): over 2 to 4 steps the final heel strike fell within a
+  // frame of the previous pose, an empty GIF frame difference that gnuplot refused.
+  for (int steps : {2, 3, 4}) {
+    const CliRun w = run("plot walk " + problem("kneed_hsu_chen.json") + " --steps " + std::to_string(steps) +
+                         " --out " + dir + "/walk" + std::to_string(steps) + ".gif");
+    EXPECT_EQ(w.exit_code, 0) << steps << " steps: " << w.err;
+  }
+}
+
 TEST_F(Plot, PhasePlaneCycleClosesThroughTheImpact) {
   // Curved feet (r = 0.05), as an SVG, over one step: the heel strike's jump lands on the
   // fixed point again.
@@ -392,12 +421,12 @@ TEST_F(Plot, BadInputIsOneLineAndLeavesNoFile) {
   const std::string dir = fresh_dir("bad");
   const std::string out = " --out " + dir + "/x.png";
   const std::string simplest = problem("simplest.json");
-  expect_refused("plot gait " + simplest + out, "unknown KIND 'gait' (accepted: angles, phase", dir);
-  expect_refused("plot angles " + simplest + " --out " + dir + "/x.jpg", "extension '.jpg'", dir);
+  expect_refused("plot gait " + simplest + out, "plot KIND = \"gait\": must be one of angles, phase", dir);
+  expect_refused("plot angles " + simplest + " --out " + dir + "/x.jpg", "--out = \"" + dir + "/x.jpg\": extension \".jpg\"", dir);
   expect_refused("plot angles " + simplest + " --out " + dir + "/x.gif", ".gif is for plot walk", dir);
-  expect_refused("plot angles " + simplest + " --out " + dir + "/none/x.png", "no folder '" + dir + "/none'", dir);
+  expect_refused("plot angles " + simplest + " --out " + dir + "/none/x.png", "its folder \"" + dir + "/none\" does not exist", dir);
   expect_refused("plot branch " + simplest + out, "is a problem file; branch draws a `continue` result", dir);
-  expect_refused("plot walk " + simplest + " --steps 0" + out, "--steps 0", dir);
+  expect_refused("plot walk " + simplest + " --steps 0" + out, "--steps = 0: must be an integer in [1, 200]", dir);
   expect_refused("plot angles " + simplest + " --fixed-point 1,2" + out, "--fixed-point", dir);
   expect_refused("plot angles " + simplest + " --set gamma=2" + out, "gamma", dir);
   expect_refused("plot angles " + problem("missing.json") + out, "missing.json", dir);
@@ -408,11 +437,11 @@ TEST_F(Plot, BadInputIsOneLineAndLeavesNoFile) {
                                "branches": [{"cycle_steps": 1, "status": "reached_end",
                                              "bifurcations": [], "points": [{"parameter": 0.009}]}]})";
   expect_refused("plot angles " + branch + out, "is a `continue` result", dir);
-  expect_refused("plot branch " + branch + out, "'branches[0].points[0].fixed_point': missing", dir);
+  expect_refused("plot branch " + branch + out, ": branches[0].points[0].fixed_point: missing", dir);
   expect_refused("plot branch " + branch + " --set gamma=0.01" + out, "--set: not for plot branch", dir);
   const std::string csv = inputs + "/basin.csv";
   std::ofstream(csv) << "theta_st,theta_st_dot,outcome,steps,distance\n0.1,-0.2,flew,1,1\n";
-  expect_refused("plot basin " + csv + out, "outcome 'flew' (accepted: converged, walking", dir);
+  expect_refused("plot basin " + csv + out, "outcome = \"flew\": must be one of converged, walking", dir);
   expect_refused("find " + simplest + " --all --plot " + dir + "/sets", "--plot draws one gait", dir);
   // Without gnuplot on PATH: said before any work.
   const CliRun none = run_with_path("/nonexistent", "plot angles " + simplest + out);
@@ -428,9 +457,11 @@ TEST_F(Plot, GnuplotFailureBecomesTheErrorAndLeavesNoFile) {
   // written for it are removed with the half-made image.
   const std::string dir = fresh_dir("broken");
   const std::string bin = fresh_dir("broken_bin");
-  // Its arguments: -e "datafile = ...; outfile = ...", then the script (a.gp.partial).
+  // Its arguments: -e "datafile = '...'; outfile = '...'", then the script; it makes a
+  // half image at outfile.
   std::ofstream(bin + "/gnuplot") << "#!/bin/sh\necho 'line 7: undefined variable: boom' >&2\n"
-                                     ": > \"${3%.gp.partial}.png.partial\"\nexit 1\n";
+                                     "out=$(printf '%s' \"$2\" | sed \"s/.*outfile = '\\([^']*\\)'.*/\\1/\")\n"
+                                     "echo half > \"$out\"\nexit 1\n";
   fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
   const CliRun r = run_with_path(bin, "plot angles " + problem("simplest.json") + " --out " + dir + "/a.png");
   EXPECT_EQ(r.exit_code, 3) << r.err;

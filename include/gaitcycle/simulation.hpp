@@ -28,7 +28,9 @@
 #include <string>
 #include <vector>
 
+#include "gaitcycle/errors.hpp"
 #include "gaitcycle/hybrid_model.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle {
 
@@ -41,16 +43,24 @@ struct IntegratorOptions {
   /// 5's at the nominal tolerance (README, "Integration"); DOP853 at the nominal values
   /// alone was up to 10x less accurate at 1e-8 to 1e-11, erratically.
   static constexpr double kToleranceScale = 0.25;
-  double abs_tol = 1e-10;        ///< absolute error tolerance (per step, on the state)
-  double rel_tol = 1e-10;        ///< relative error tolerance (per step, on the state)
+  /// Absolute error tolerance (per step, on the state), at least 1e-15: finer cannot be
+  /// met in double arithmetic where a state crosses zero.
+  double abs_tol = 1e-10;
+  /// Relative error tolerance (per step, on the state), at least 1e-15 (a few units of
+  /// double rounding).
+  double rel_tol = 1e-10;
   double max_phase_time = 30.0;  ///< a phase longer than this without an event is a fall
   double initial_dt = 1e-3;      ///< first trial step of each phase
   double max_dt = 0.0;           ///< upper bound on the step (0: none)
-  /// Recorder sampling: every output_dt of phase time on the dense output, with each
-  /// phase's start and end (the samples do not depend on the integrator's steps); 0: the
-  /// end of every accepted integrator step.
+  /// Recorder sampling: every output_dt (at least 1e-9) of phase time on the dense output,
+  /// with each phase's start and end (the samples do not depend on the integrator's
+  /// steps); 0: the end of every accepted integrator step.
   double output_dt = 0.0;
-  /// Throws InvalidInput naming the offending field.
+  /// Integrator steps per phase at most; more ends the step with
+  /// StepStatus::kIntegrationFailed and a message saying so. The built-in walkers need
+  /// ~9e4 for a whole 30-unit phase at the finest tolerance and stiffest accepted legs.
+  int max_steps = 1000000;
+  /// Throws InvalidInput naming the offending field ("integrator.rel_tol = ...").
   void validate() const;
 };
 
@@ -134,6 +144,9 @@ StepResult simulate_step(const HybridModel& model, const Eigen::VectorXd& x0,
 struct WalkResult {
   StepStatus status = StepStatus::kCompleted;  ///< of the last step attempted
   std::string message;       ///< what happened, with step, phase and time for a fall
+  /// The walk was stopped by its StopRequest before all steps were taken (the steps
+  /// taken are complete and reported; status is that of the last one).
+  bool interrupted = false;
   int steps_completed = 0;   ///< steps that ended in their last event
   double time = 0.0;         ///< time at the end (or at the failure)
   Eigen::VectorXd x_end;     ///< state at the end (or at the failure), size n
@@ -143,13 +156,16 @@ struct WalkResult {
   bool completed() const { return status == StepStatus::kCompleted; }
 };
 
-/// Simulates up to `steps` consecutive steps, stopping at the first failure (a fall).
+/// Simulates up to `steps` consecutive steps, stopping at the first failure (a fall), or
+/// before a step when `should_stop` returns true (then WalkResult::interrupted).
 WalkResult simulate_walk(const HybridModel& model, const Eigen::VectorXd& x0,
                          const Eigen::VectorXd& p, int steps, const IntegratorOptions& options,
-                         const TrajectoryRecorder* recorder = nullptr);
+                         const TrajectoryRecorder* recorder = nullptr,
+                         const StopRequest& should_stop = {});
 
-/// Checks that x has the model's state size and finite entries, and p the parameter size;
-/// throws InvalidInput naming `what` otherwise.
+/// Checks that x has the model's state size and finite entries, and p the parameter size
+/// with every parameter inside its declared range and no HybridModel::parameter_conflict;
+/// throws InvalidInput naming `what` (or the parameter) otherwise. Every solver calls it.
 void check_dimensions(const HybridModel& model, const Eigen::VectorXd& x,
                       const Eigen::VectorXd& p, const std::string& what);
 

@@ -72,15 +72,21 @@ inline bool biped_search_region(double gamma, double b, BipedSearchRegion& r) {
   return true;
 }
 
+/// The point u in [0, 1]^3 of a BipedSearchRegion: [theta_st, theta_st_dot, phi_dot].
+inline Eigen::Vector3d biped_search_coordinates(const double* u, const BipedSearchRegion& r) {
+  const double theta = r.theta_lo * std::pow(r.theta_hi / r.theta_lo, u[0]);
+  return {theta, -theta * r.rate_lo * std::pow(r.rate_hi / r.rate_lo, u[1]),
+          theta * (r.swing_lo + (r.swing_hi - r.swing_lo) * u[2])};
+}
+
 /// The search map of a biped Walker (u in [0, 1]^3, see BipedSearchRegion): theta_st,
 /// theta_st_dot and phi_dot from u, phi from the section (Walker::complete_section_state).
 template <class Walker, class P>
 bool biped_search_point(const double* u, const P& p, double b, Eigen::Matrix<double, 4, 1>& x) {
   BipedSearchRegion r;
   if (!biped_search_region(p[0], b, r)) return false;
-  const double theta = r.theta_lo * std::pow(r.theta_hi / r.theta_lo, u[0]);
-  x << theta, 2.0 * theta, -theta * r.rate_lo * std::pow(r.rate_hi / r.rate_lo, u[1]),
-      theta * (r.swing_lo + (r.swing_hi - r.swing_lo) * u[2]);
+  const Eigen::Vector3d c = biped_search_coordinates(u, r);
+  x << c[0], 2.0 * c[0], c[1], c[2];
   return Walker::complete_section_state(x, p);
 }
 
@@ -112,8 +118,15 @@ inline std::vector<ParameterSpec> biped_parameters(double gamma, double beta, do
       slope_parameter(gamma),
       {"beta", "leg mass / hip mass (0: Garcia's simplest walker)", beta, 0.0,
        std::numeric_limits<double>::infinity(), true, false},
-      {"a", "foot (bottom of the leg) to leg mass / leg length (b = 1 - a)", a, 0.0, 1.0, true,
-       false},
+      // As a -> 1 the leg mass sits at the hip and the swing leg's pendulum frequency
+      // 1/sqrt(1 - a) diverges: the integration stiffens with it. Measured (compass, default
+      // beta and slope): a solve from the shipped guess 2.3 s and a search 5 s at a = 0.99,
+      // but a solve 166 s at 0.999.
+      {"a",
+       "foot (bottom of the leg) to leg mass / leg length (b = 1 - a); at most 0.99, where "
+       "the swing leg's frequency 1/sqrt(1 - a) is 10 and the integration stiffens without "
+       "bound beyond (a solve at 0.999 took minutes)",
+       a, 0.0, 0.99, true, true},
   };
 }
 

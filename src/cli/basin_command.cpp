@@ -14,6 +14,7 @@
 #include "basin_flags.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "echo.hpp"
 #include "default_gait.hpp"
 #include "format.hpp"
 #include "gaitcycle/basin.hpp"
@@ -21,6 +22,7 @@
 #include "gaitcycle/stability.hpp"
 #include "progress_reporter.hpp"
 #include "report.hpp"
+#include "schema.hpp"
 #include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
@@ -28,17 +30,6 @@ namespace {
 
 // A typo guard: more threads than this would only oversubscribe any machine we run on.
 constexpr long kMaxThreads = 1024;
-
-long parse_count(const std::string& text, const std::string& flag, long lower, long upper) {
-  errno = 0;
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || value < lower ||
-      value > upper)
-    throw InvalidInput(flag + " '" + text + "': accepted: an integer in [" +
-                       std::to_string(lower) + ", " + std::to_string(upper) + "]");
-  return value;
-}
 
 // Every core this process may run on: its affinity mask (a Slurm job's allocation), not
 // the whole machine.
@@ -57,50 +48,55 @@ struct ParsedFlags {
 ParsedFlags parse_flags(const BasinArgs& args, const ModelInfo& info) {
   ParsedFlags flags;
   if (args.grids.size() != 2)
-    throw InvalidInput("--grid given " + std::to_string(args.grids.size()) +
-                       " times; accepted: exactly two, --grid NAME=LO:HI:N --grid NAME=LO:HI:N");
+    throw InvalidInput("--grid: given " + std::to_string(args.grids.size()) +
+                       " time(s): must be given exactly twice, --grid NAME=LO:HI:N --grid NAME=LO:HI:N");
   flags.spec.first = parse_grid_flag(args.grids[0], info);
   flags.spec.second = parse_grid_flag(args.grids[1], info);
   if (flags.spec.first.coordinate == flags.spec.second.coordinate)
-    throw InvalidInput("--grid '" + args.grids[1] + "': " +
+    throw InvalidInput("--grid = " + echo_text(args.grids[1]) + ": " +
                        info.state_names[flags.spec.first.coordinate] +
-                       " is already the first axis; accepted: two different coordinates");
+                       " is already the first axis: must be two different coordinates");
   for (const std::string& fix : args.fixes) {
     const auto fixed = parse_fix_flag(fix, info);
     const std::string& name = info.state_names[fixed.first];
     if (fixed.first == flags.spec.first.coordinate || fixed.first == flags.spec.second.coordinate)
-      throw InvalidInput("--fix '" + fix + "': " + name + " is a grid axis");
+      throw InvalidInput("--fix = " + echo_text(fix) + ": " + name + " is a grid axis: must be another coordinate");
     for (const auto& earlier : flags.spec.fixed)
-      if (earlier.first == fixed.first) throw InvalidInput("--fix '" + fix + "': " + name + " is fixed twice");
+      if (earlier.first == fixed.first) throw InvalidInput("--fix = " + echo_text(fix) + ": " + name + " is fixed twice: must be fixed once");
     flags.spec.fixed.push_back(fixed);
   }
-  flags.spec.steps = static_cast<int>(parse_count(args.steps, "--steps", 1, BasinSpec::kMaxSteps));
-  flags.spec.tolerance = parse_number(args.tolerance, "--tolerance");
-  if (!(flags.spec.tolerance > 0.0))
-    throw InvalidInput("--tolerance '" + args.tolerance +
-                       "': accepted: a finite number > 0 (max-norm distance to the fixed point)");
+  flags.spec.steps = static_cast<int>(schema::flag_integer(
+      "--steps", args.steps, schema::integers(1, BasinSpec::kMaxSteps, "steps walked from each start")));
+  flags.spec.tolerance = schema::flag_number(
+      "--tolerance", args.tolerance, schema::above(0.0, "max-norm distance to the fixed point"));
   flags.threads = args.threads.empty()
                       ? available_cores()
-                      : static_cast<int>(parse_count(args.threads, "--threads", 1, kMaxThreads));
+                      : static_cast<int>(schema::flag_integer(
+                            "--threads", args.threads,
+                            schema::integers(1, kMaxThreads, "more would only oversubscribe the machine")));
   if (!args.shard.empty()) flags.shard = parse_shard_flag(args.shard);
   if (args.out.empty()) throw InvalidInput("--out is required: the CSV file the rows go to");
-  if (output_format(args.out) != OutputFormat::kCsv)
-    throw InvalidInput("--out '" + args.out + "': the basin is a table; accepted: a .csv file "
-                       "(--json prints the summary)");
+  if (check_output_path(args.out) != OutputFormat::kCsv)
+    throw InvalidInput("--out = " + echo_text(args.out) + ": the basin is a table: must end in .csv (--json prints the summary)");
   return flags;
 }
 
 // Iterates near the fixed point obey d' <= |mu| d + r (r: the map's residual there), so a
 // walk gets no closer than about r / (1 - |mu|). A tolerance within 10x of that floor
 // would be decided by the solver's residual, not by the dynamics.
+std::string two_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
+  return text;
+}
+
 void check_tolerance_floor(double tolerance, const FoundGait& gait, const Stability& stability) {
   if (!stability.stable) return;
   const double floor = gait.residual / (1.0 - stability.max_abs_multiplier);
   if (tolerance <= 10.0 * floor)
-    throw InvalidInput("--tolerance " + format_number(tolerance) +
-                       ": walks cannot settle closer to this gait than about " +
-                       format_number(floor) + " (its residual / (1 - max |multiplier|)); "
-                       "accepted: a tolerance above " + format_number(10.0 * floor));
+    schema::reject("--tolerance", format_number(tolerance),
+                   "above " + two_digits(10.0 * floor) + ": walks cannot settle closer to this gait than about " +
+                       two_digits(floor) + " (its residual / (1 - max |multiplier|))");
 }
 
 nlohmann::ordered_json summary_json(const Problem& problem, const ParsedFlags& flags,
@@ -222,7 +218,7 @@ int run_basin(const BasinArgs& args) {
   BasinRunOptions options;
   options.threads = flags.threads;
   options.shard = flags.shard;
-  options.stop = &StopOnSignal::requested();
+  options.should_stop = StopOnSignal::stop_request();
   options.points_done = &done;
   BasinRun run;
   {

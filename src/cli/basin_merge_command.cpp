@@ -3,7 +3,9 @@
 // describe the same run (identical comment lines but the shard line), be complete (no
 // `# interrupted` line), and hold every shard 0..N-1 exactly once.
 
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,7 +16,9 @@
 #include "basin_flags.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "echo.hpp"
 #include "gaitcycle/errors.hpp"
+#include "input_file.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -40,6 +44,7 @@ InvalidInput part_error(const std::string& path, const std::string& what) {
 Part open_part(const std::string& path) {
   Part part;
   part.path = path;
+  check_input_file(path, "basin part (CSV)", std::numeric_limits<std::int64_t>::max());  // never a FIFO
   part.in = std::make_unique<std::ifstream>(path, std::ios::binary);
   if (!*part.in) throw part_error(path, "cannot read this file");
   std::string line;
@@ -100,8 +105,8 @@ void check_at_end(Part& part) {
 int run_basin_merge(const BasinMergeArgs& args) {
   if (args.parts.empty()) throw InvalidInput("basin-merge: no parts given (PART.csv ...)");
   if (args.out.empty()) throw InvalidInput("--out is required: the merged CSV file");
-  if (output_format(args.out) != OutputFormat::kCsv)
-    throw InvalidInput("--out '" + args.out + "': the basin is a table; accepted: a .csv file");
+  if (check_output_path(args.out) != OutputFormat::kCsv)
+    throw InvalidInput("--out = " + echo_text(args.out) + ": the basin is a table: must end in .csv");
 
   std::vector<Part> parts;
   for (const std::string& path : args.parts) parts.push_back(open_part(path));

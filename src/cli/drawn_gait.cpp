@@ -48,10 +48,10 @@ DrawnGait drawn_gait(const Problem& problem, const FoundGait& gait, const Stabil
   return make(problem, gait.x, gait.period, stability);
 }
 
-DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::string& state,
+DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::optional<std::string>& state,
                                 const std::string& solver) {
   DrawnGaitAnswer answer;
-  if (!state.empty() || problem.guess_state) {
+  if (state || problem.guess_state) {
     FindArgs args;
     args.state = state;
     args.solver = solver;
@@ -87,9 +87,8 @@ WalkTrace trace_walk(const DrawnGait& gait, int steps, double output_dt) {
   WalkTrace trace;
   IntegratorOptions options = gait.integrator;
   options.output_dt = output_dt;
-  const int n = gait.model->info().state_dim();
   const TrajectoryRecorder recorder = [&](const TrajectorySample& s) {
-    trace.samples.push_back({s.time, s.step, s.phase, Eigen::Map<const Eigen::VectorXd>(s.x, n)});
+    trace.samples.push_back({s.time, s.step, s.phase, Eigen::Map<const Eigen::VectorXd>(s.x, s.dim)});
   };
   trace.walk = simulate_walk(*gait.model, gait.x, gait.params, steps, options, &recorder);
   return trace;

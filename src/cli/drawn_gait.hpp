@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,7 @@ struct DrawnGaitAnswer {
   DrawnGait gait;
   std::string failure;
 };
-DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::string& state,
+DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::optional<std::string>& state,
                                 const std::string& solver);
 
 /// One recorded sample of a walk.

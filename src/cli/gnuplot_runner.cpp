@@ -1,5 +1,6 @@
 #include "gnuplot_runner.hpp"
 
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,13 +9,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "atomic_file_writer.hpp"
+#include "echo.hpp"
 #include "gaitcycle/errors.hpp"
+#include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -22,18 +25,6 @@ namespace {
 bool is_executable_file(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// Writes `content` to `path`; `what` names the file for messages ("--out 'x.png': its data").
-void write_text(const std::string& path, const std::string& content, const std::string& what) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InvalidInput(what + ": cannot write it there");
-  out << content;
-  out.close();
-  if (!out) {
-    std::remove(path.c_str());
-    throw InvalidInput(what + ": writing failed");
-  }
 }
 
 // gnuplot's single-quoted string (no escapes; a quote is doubled).
@@ -56,9 +47,18 @@ Run run_in(const std::string& directory, const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The signals wait until the child is known to their handler (stop_signal.hpp), which
+  // ends it before removing the temporaries it may be writing.
+  sigset_t ending, previous;
+  sigemptyset(&ending);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&ending, s);
+  ::sigprocmask(SIG_BLOCK, &ending, &previous);
   const pid_t pid = ::fork();
+  if (pid > 0) set_running_child(pid);
+  if (pid != 0) ::sigprocmask(SIG_SETMASK, &previous, nullptr);
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     ::close(pipe_fds[0]);
     ::dup2(pipe_fds[1], STDOUT_FILENO);
     ::dup2(pipe_fds[1], STDERR_FILENO);
@@ -81,6 +81,7 @@ Run run_in(const std::string& directory, const std::vector<std::string>& argv) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  set_running_child(0);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
@@ -118,35 +119,31 @@ std::string find_gnuplot() {
 
 void render_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
                     const std::string& flag) {
-  const std::string suffix = ".partial";
-  const std::string data = files.data + suffix, script = files.script + suffix,
-                    image = files.image + suffix;
-  const auto remove_all = [&] {
-    for (const std::string& name : {data, script, image}) std::remove(files.path(name).c_str());
+  // All three under unique temporaries beside them (atomic_file_writer.hpp): gnuplot reads
+  // the data and script and draws the image there, and only a picture it drew without a
+  // word is renamed into place, with its data and script. Any failure, or a second
+  // signal, leaves none of them; a user's NAME.png.partial is never touched.
+  AtomicFileWriter data(files.path(files.data), flag), script(files.path(files.script), flag),
+      image(files.path(files.image), flag);
+  data.write(picture.data);
+  data.flush();
+  script.write(picture.script);
+  script.flush();
+  const auto name = [](const AtomicFileWriter& file) {  // relative to files.directory
+    const std::string& path = file.temporary();
+    return path.substr(path.find_last_of('/') + 1);
   };
-  try {
-    const std::string what = flag + " '" + files.path(files.image) + "': ";
-    write_text(files.path(data), picture.data, what + "its data " + files.data);
-    write_text(files.path(script), picture.script, what + "its script " + files.script);
-  } catch (...) {
-    remove_all();
-    throw;
-  }
   const Run run = run_in(files.directory, {gnuplot, "-e",
-                                           "datafile = " + quoted(data) + "; outfile = " + quoted(image),
-                                           script});
+                                           "datafile = " + quoted(name(data)) + "; outfile = " +
+                                               quoted(name(image)),
+                                           name(script)});
   const std::string said = unexpected_output(run.output);
-  if (run.exit_code != 0 || !said.empty()) {
-    remove_all();
+  if (run.exit_code != 0 || !said.empty())
     throw std::runtime_error("gnuplot failed to draw " + files.path(files.image) + " (exit " +
                              std::to_string(run.exit_code) + ")" + (said.empty() ? "" : ": " + said));
-  }
-  for (const auto& [from, to] : {std::pair{data, files.data}, std::pair{script, files.script},
-                                 std::pair{image, files.image}})
-    if (std::rename(files.path(from).c_str(), files.path(to).c_str()) != 0) {
-      remove_all();
-      throw InvalidInput(flag + " '" + files.path(to) + "': cannot replace this file");
-    }
+  data.commit();
+  script.commit();
+  image.commit();
 }
 
 }  // namespace gaitcycle::cli

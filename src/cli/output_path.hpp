@@ -1,0 +1,17 @@
+#pragma once
+// Output files (--out) are checked before any work: their format from the extension, their
+// folder writable. They are then written whole or not at all (atomic_file_writer.hpp).
+
+#include <string>
+
+namespace gaitcycle::cli {
+
+/// What an --out file holds, decided by its extension.
+enum class OutputFormat { kJson, kCsv };
+
+/// Checks that `path` can be written, before any work: .json or .csv (case-insensitive),
+/// its folder exists and is writable, and it is not a directory. Anything else is
+/// InvalidInput naming `flag`, the path and what is accepted.
+OutputFormat check_output_path(const std::string& path, const std::string& flag = "--out");
+
+}  // namespace gaitcycle::cli
