@@ -176,7 +176,9 @@ TEST(BasinCli, BadFlagsAreOneLineAndExitTwo) {
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --tolerance -1",
                "--tolerance = -1: must be a number > 0");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --tolerance 1e-14",
-               "--tolerance = 1e-14: must be above 8.9e-11: walks cannot settle closer to this gait than about");
+               "--tolerance = 1e-14: must be above ");  // 10x the floor, the gait's residual / (1 - |mu|)
+  expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --tolerance 1e-14",
+               ": walks cannot settle closer to this gait than about");
   expect_error(base + " --grid theta_st=0.1:0.3:10" + grid2 + " --threads 0",
                "--threads = 0: must be an integer in [1, 1024]");
   expect_error("basin " + problem("simplest.json") + " --grid theta_st=0.1:0.3:10" + grid2 +

@@ -72,12 +72,13 @@ TEST_P(ModelJacobians, FlowTangentIsTheVariationalRightHandSide) {
   // flow_tangent (AutoDiff seeded with the columns of Phi and Phip) against the Jacobians
   // multiplied out, as HybridModel's default does: the same numbers up to the order of the
   // sums (a few ulps of the products' size), the flow itself bit for bit.
-  const auto& [label, model, x_nominal, p] = GetParam();
-  const int n = model->info().state_dim(), m = model->info().parameter_count();
+  const auto& [label, model, p] = std::tie(GetParam().label, GetParam().model, GetParam().p);
+  const int m = model->info().parameter_count();
   std::mt19937 rng(777);
   std::uniform_real_distribution<double> d(-2.0, 2.0);
   for (int phase = 0; phase < model->info().phase_count(); ++phase) {
-    for (const Eigen::VectorXd& x : states()) {
+    const int n = sizes(phase).first;  // Phi and Phip are the phase's own (n_k x n_k, n_k x m)
+    for (const Eigen::VectorXd& x : states(phase)) {
       Eigen::MatrixXd Phi(n, n), Phip(n, m);
       for (Eigen::Index k = 0; k < Phi.size(); ++k) Phi.data()[k] = d(rng);
       for (Eigen::Index k = 0; k < Phip.size(); ++k) Phip.data()[k] = d(rng);

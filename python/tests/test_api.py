@@ -97,7 +97,8 @@ def test_newton_gait_has_no_phase_durations(problem):
 def test_walk_shapes_and_dtypes(problem, gait):
     w = gc.simulate(problem, steps=3, state=gait.fixed_point)
     n = len(w.time)
-    assert n > 100 and w.time.shape == (n,) and w.time.dtype == np.float64
+    # A sample at every integrator step: DOP853 takes about 15 for a step of this walker.
+    assert n > 3 * 10 and w.time.shape == (n,) and w.time.dtype == np.float64
     assert w.states.shape == (n, 4) and w.states.dtype == np.float64
     assert w.step.shape == (n,) and w.step.dtype == np.int32
     assert w.phase.dtype == np.int32 and set(w.step.tolist()) == {0, 1, 2}
