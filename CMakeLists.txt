@@ -140,6 +140,9 @@ if(GAITCYCLE_BUILD_CLI)
     src/cli/output_path.cpp
     src/cli/report.cpp
     src/cli/find_command.cpp
+    src/cli/find_outcome.cpp
+    src/cli/continue_outcome.cpp
+    src/cli/basin_summary.cpp
     src/cli/find_cycle.cpp
     src/cli/solvers.cpp
     src/cli/user_guess.cpp

@@ -79,10 +79,11 @@ endif()
 
 set(GAITCYCLE_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/gaitcycle)
 
-# The module. Besides the library it compiles the few src/cli units that hold the
-# application logic the CLI and the bindings share (the two solvers behind one result, the
-# period-K route of `find --cycle-steps`, the default gait of `basin`, the --json objects),
-# so that a Python result is the CLI's by construction, not by a copy of its code.
+# The module. Besides the library it compiles the src/cli units that hold the application
+# logic the CLI and the bindings share (`find`'s checks and routes, the two solvers behind
+# one result, the period-K route of `find --cycle-steps`, `continue`'s checks and start,
+# `basin`'s default gait, checks and summary, the --json objects), so that a Python result
+# and its messages are the CLI's by construction, not by a copy of its code.
 pybind11_add_module(gaitcycle_python MODULE
   src/module.cpp
   src/problem_binding.cpp
@@ -91,6 +92,10 @@ pybind11_add_module(gaitcycle_python MODULE
   src/branch_binding.cpp
   src/basin_binding.cpp
   src/binding_common.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/find_outcome.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/continue_outcome.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/basin_summary.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/user_guess.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/solvers.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/find_cycle.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/default_gait.cpp

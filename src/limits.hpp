@@ -4,6 +4,7 @@
 // the command line all check against these (README, "Limits", lists them).
 
 #include "schema.hpp"
+#include "gaitcycle/basin.hpp"
 
 namespace gaitcycle::limits {
 
@@ -85,6 +86,14 @@ inline constexpr schema::RealRule kDuplicateTolerance = above(0.0, "max-norm dis
 // search.max_seconds (default 600: the default search takes 0.2-2 s) and
 // continuation.max_seconds (default 3600: a shipped branch takes under a second).
 inline constexpr schema::RealRule kMaxSeconds = above(0.0, "wall-clock seconds");
+
+// --- basin ----------------------------------------------------------------------------
+inline constexpr schema::IntRule kBasinSteps =
+    integers(1, BasinSpec::kMaxSteps, "steps walked from each start");
+inline constexpr schema::RealRule kBasinTolerance = above(0.0, "max-norm distance to the fixed point");
+// A typo guard: more threads than this would only oversubscribe any machine we run on.
+inline constexpr schema::IntRule kBasinThreads =
+    integers(1, 1024, "more would only oversubscribe the machine");
 
 // --- ivp ------------------------------------------------------------------------------
 inline constexpr schema::IntRule kIvpEvents =

@@ -7,35 +7,29 @@
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
-#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
 
+#include "basin_summary.hpp"
 #include "binding_common.hpp"
 #include "default_gait.hpp"
 #include "format.hpp"
 #include "gaitcycle/basin.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/stability.hpp"
+#include "limits.hpp"
 #include "report.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle::python {
 namespace {
-
-constexpr long kMaxThreads = 1024;  // basin_command.cpp's typo guard
-
-// Every core this process may run on (its affinity mask), as the CLI's default.
-int available_cores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 struct Axis {
   std::string name;
@@ -86,62 +80,9 @@ BasinAxis make_axis(const Axis& a, const ModelInfo& info) {
   return axis;
 }
 
-// Iterates near the fixed point get no closer than about residual / (1 - |mu|)
-// (basin_command.cpp's check_tolerance_floor).
-void check_tolerance_floor(double tolerance, const cli::FoundGait& gait, const Stability& stability) {
-  if (!stability.stable) return;
-  const double floor = gait.residual / (1.0 - stability.max_abs_multiplier);
-  if (tolerance <= 10.0 * floor)
-    throw InvalidInput("tolerance=" + format_number(tolerance) +
-                       ": walks cannot settle closer to this gait than about " +
-                       format_number(floor) + " (its residual / (1 - max |multiplier|)); "
-                       "accepted: a tolerance above " + format_number(10.0 * floor));
-}
-
-// The --json summary (basin_command.cpp's summary_json; "out" is null: no file).
-Json summary_json(const Problem& problem, const BasinSpec& spec, int threads,
-                  const cli::FoundGait& gait, const Stability& stability, const BasinRun& run) {
-  const ModelInfo& info = problem.model->info();
-  const std::vector<long> counts = count_outcomes(run.points);
-  Json counts_json = Json::object();
-  for (int o = 0; o < kBasinOutcomeCount; ++o)
-    counts_json[to_string(static_cast<BasinOutcome>(o))] = counts[o];
-  auto axis_json = [&](const BasinAxis& axis) {
-    return Json{{"name", info.state_names[axis.coordinate]},
-                {"lo", axis.lo}, {"hi", axis.hi}, {"count", axis.count}};
-  };
-  Json fixed = Json::object();
-  for (const auto& [coordinate, value] : spec.fixed) fixed[info.state_names[coordinate]] = value;
-  const long computed = static_cast<long>(run.points.size());
-  const double rate = run.seconds > 0.0 ? computed / run.seconds : 0.0;
-  return {{"model", info.name},
-          {"params", cli::params_json(problem)},
-          {"state_names", info.state_names},
-          {"fixed_point", std::vector<double>(gait.x.data(), gait.x.data() + gait.x.size())},
-          {"period", gait.period},
-          {"stable", stability.stable},
-          {"max_abs_multiplier", stability.max_abs_multiplier},
-          {"grid", {axis_json(spec.first), axis_json(spec.second)}},
-          {"fixed", fixed},
-          {"steps", spec.steps},
-          {"tolerance", spec.tolerance},
-          {"points", spec.point_count()},
-          {"shard", {{"index", 0}, {"count", 1}}},
-          {"part_points", run.part_size},
-          {"computed", computed},
-          {"interrupted", run.interrupted},
-          {"counts", counts_json},
-          {"converged_fraction", computed > 0 ? static_cast<double>(counts[0]) / computed : 0.0},
-          {"threads", threads},
-          {"seconds", run.seconds},
-          {"points_per_second", rate},
-          {"points_per_second_per_thread", rate / threads},
-          {"out", nullptr}};
-}
-
 py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
-                  const std::vector<std::pair<std::string, double>>& fix, long steps,
-                  double tolerance, const std::optional<long>& threads_asked) {
+                  const std::vector<std::pair<std::string, double>>& fix, std::int64_t steps,
+                  double tolerance, const std::optional<std::int64_t>& threads_asked) {
   const Problem& problem = pp.problem;
   const ModelInfo& info = problem.model->info();
   BasinSpec spec;
@@ -168,18 +109,12 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
       if (earlier.first == coordinate) throw InvalidInput(what + ": " + name + " is fixed twice");
     spec.fixed.emplace_back(coordinate, value);
   }
-  if (steps < 1 || steps > BasinSpec::kMaxSteps)
-    throw InvalidInput("steps=" + std::to_string(steps) + ": accepted: an integer in [1, " +
-                       std::to_string(BasinSpec::kMaxSteps) + "]");
-  spec.steps = static_cast<int>(steps);
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-    throw InvalidInput("tolerance=" + format_number(tolerance) +
-                       ": accepted: a finite number > 0 (max-norm distance to the fixed point)");
-  spec.tolerance = tolerance;
-  if (threads_asked && (*threads_asked < 1 || *threads_asked > kMaxThreads))
-    throw InvalidInput("threads=" + std::to_string(*threads_asked) + ": accepted: an integer in [1, " +
-                       std::to_string(kMaxThreads) + "]");
-  const int threads = threads_asked ? static_cast<int>(*threads_asked) : available_cores();
+  // The rules of basin's --steps, --tolerance and --threads, named by the keywords.
+  spec.steps = static_cast<int>(schema::check("steps", steps, limits::kBasinSteps));
+  spec.tolerance = schema::check("tolerance", tolerance, limits::kBasinTolerance);
+  const int threads = threads_asked
+                          ? static_cast<int>(schema::check("threads", *threads_asked, limits::kBasinThreads))
+                          : cli::available_cores();
 
   std::string warm_start, failure;
   std::optional<cli::FoundGait> gait;
@@ -192,7 +127,7 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
     gait = cli::default_gait(problem, warm_start, failure);
     if (gait) {
       stability = analyze_stability(*problem.model, gait->x, problem.params, gait->dP_dx);
-      check_tolerance_floor(spec.tolerance, *gait, stability);
+      cli::check_tolerance_floor("tolerance", spec.tolerance, *gait, stability);
       // The grid on a thread of its own, so that this one can watch for Ctrl-C.
       std::atomic<bool> stop{false};
       BasinRunOptions options;
@@ -258,7 +193,7 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
   for (int k = 0; k < kBasinOutcomeCount; ++k) outcome_names.append(to_string(static_cast<BasinOutcome>(k)));
   d["ok"] = true;
   d["failure"] = "";
-  d["json"] = to_python(summary_json(problem, spec, threads, *gait, stability, run));
+  d["json"] = to_python(cli::basin_summary_json(problem, spec, BasinShard{}, threads, *gait, stability, run, nullptr));
   d["outcome"] = outcome;
   d["steps"] = walked;
   d["distance"] = distance;
@@ -271,8 +206,8 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
 
 void bind_basin(py::module_& m) {
   m.def("basin", [](const PyProblem& pp, const std::vector<std::tuple<std::string, double, double, long>>& grid,
-                    const std::vector<std::pair<std::string, double>>& fix, long steps, double tolerance,
-                    const std::optional<long>& threads) {
+                    const std::vector<std::pair<std::string, double>>& fix, std::int64_t steps,
+                    double tolerance, const std::optional<std::int64_t>& threads) {
           std::vector<Axis> axes;
           for (const auto& [name, lo, hi, count] : grid) axes.push_back({name, lo, hi, count});
           return basin_py(pp, axes, fix, steps, tolerance, threads);

@@ -1,5 +1,6 @@
 #include <pybind11/numpy.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 
@@ -79,6 +80,22 @@ Eigen::VectorXd initial_state(const Problem& problem, const std::optional<Eigen:
   throw InvalidInput(problem.source +
                      ": 'guess.state' is missing and no state was given (accepted: " +
                      std::to_string(n) + " numbers, the state just after heel strike)");
+}
+
+std::string flags_as_keywords(std::string message,
+                              const std::vector<std::pair<std::string, std::string>>& flags) {
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'; };
+  for (const auto& [flag, keyword] : flags)
+    for (std::size_t at = message.find(flag); at != std::string::npos; at = message.find(flag, at)) {
+      const std::size_t end = at + flag.size();
+      if (end < message.size() && word_char(message[end])) {
+        at = end;
+        continue;
+      }
+      message.replace(at, flag.size(), keyword);
+      at += keyword.size();
+    }
+  return message;
 }
 
 }  // namespace gaitcycle::python

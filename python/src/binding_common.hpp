@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gaitcycle/model_registry.hpp"
@@ -57,6 +58,12 @@ void check_state(const Problem& problem, const Eigen::VectorXd& state);
 /// The guess state: `state` if given, else the problem's guess.state; InvalidInput (the
 /// CLI's message, naming the keyword) when there is neither.
 Eigen::VectorXd initial_state(const Problem& problem, const std::optional<Eigen::VectorXd>& state);
+
+/// A message of the CLI's with each of `flags` ({"--flag", "keyword"}) written as the
+/// keyword argument the bindings take for it ("--segments = 0: ..." -> "segments = 0: ...").
+/// A flag is replaced only as a whole word ("--to" is not "--tolerance").
+std::string flags_as_keywords(std::string message,
+                              const std::vector<std::pair<std::string, std::string>>& flags);
 
 void bind_problem(py::module_& m);
 void bind_solve(py::module_& m);

@@ -1,233 +1,85 @@
-// find and find_all: what `gaitcycle find` does, with the library's solvers and the CLI's
-// own application units (solvers.hpp, find_cycle.hpp, report.hpp), so that a result and
-// its JSON are the CLI's. The argument checks are run_find's, with each flag written as the
-// keyword argument.
+// find and find_all: what `gaitcycle find` does, by the CLI's own computation
+// (src/cli/find_outcome.cpp: the checks between arguments, the routes, the solvers, the
+// JSON), so that a result, its JSON and its messages are the CLI's. The arguments are
+// checked by the rules of the CLI's flags (limits.hpp), named by their keywords.
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include <memory>
+#include <cstdint>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "binding_common.hpp"
-#include "find_cycle.hpp"
-#include "format.hpp"
-#include "gaitcycle/continuation.hpp"
+#include "find_outcome.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/gait_search.hpp"
-#include "gaitcycle/guess_check.hpp"
-#include "gaitcycle/repeated_step_model.hpp"
-#include "gaitcycle/stability.hpp"
-#include "gaitcycle/warm_start.hpp"
+#include "gaitcycle/simulation.hpp"
+#include "limits.hpp"
 #include "report.hpp"
-#include "solvers.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle::python {
 namespace {
 
+using cli::FindOutcome;
+using cli::FindRequest;
 using cli::FoundGait;
 
-struct FindRequest {
+// find's flags and the keywords for them.
+const std::vector<std::pair<std::string, std::string>> kFindKeywords = {
+    {"--warm-start", "warm_start"}, {"--cycle-steps", "cycle_steps"}, {"--solver", "solver"},
+    {"--segments", "segments"},     {"--period", "period"},           {"--state", "state"},
+    {"--seed", "seed"}};
+
+struct FindKeywords {
   std::string solver = "ipopt";
   std::optional<Eigen::VectorXd> state;
   std::optional<double> period;
-  std::optional<int> segments;
-  std::string warm_start;  // "", "guess", "ivp", "search"
-  std::optional<long> seed;
-  int cycle_steps = 1;
+  std::optional<std::int64_t> segments;
+  std::string warm_start;
+  std::optional<std::int64_t> seed;
+  std::int64_t cycle_steps = 1;
+  bool all = false;
 };
 
-// What a find computes: the CLI's JSON on success; on failure the reason and what the
-// solver returned (if one ran).
-struct FindOutcome {
-  bool ok = false;
-  std::string failure;
-  std::string status;  // the solver's status, or "not_found" when no solver answered
-  Json json;
-  std::optional<FoundGait> gait;
-  int cycle_steps = 1;
+// The keywords as the CLI's flags are checked (main.cpp), then as a request.
+FindRequest request_of(const Problem& problem, const FindKeywords& k) {
+  namespace L = limits;
+  FindRequest r;
+  r.solver = schema::flag_choice("solver", k.solver, {"ipopt", "newton"});
+  if (k.state) {
+    check_state(problem, *k.state);
+    r.state = *k.state;
+  }
+  if (k.period) r.period = schema::check("period", *k.period, L::kPeriodFlag);
+  if (k.segments) r.segments = static_cast<int>(schema::check("segments", *k.segments, L::kSegments));
+  if (!k.warm_start.empty())
+    r.warm_start = schema::flag_choice("warm_start", k.warm_start, {"guess", "ivp", "search"});
+  if (k.seed) r.seed = static_cast<unsigned>(schema::check("seed", *k.seed, L::kSeed));
+  r.cycle_steps = static_cast<int>(schema::check("cycle_steps", k.cycle_steps, L::kCycleSteps));
+  r.all = k.all;
+  return r;
+}
+
+// find's computation on the problem's copy, without the GIL; InvalidInput in the
+// keywords' words.
+struct Found {
+  Problem problem;  // as prepared (seed, segments)
+  FindOutcome outcome;
 };
-
-// The search's gait as a solver answer (find_command.cpp's from_search).
-FoundGait from_search(const Gait& gait, const SearchResult& search) {
-  FoundGait g;
-  g.converged = true;
-  g.solver = "ipopt";
-  g.status = "converged";
-  g.message = search.message;
-  g.x = gait.x;
-  g.period = gait.period;
-  g.phase_durations = gait.phase_durations;
-  g.residual = gait.residual;
-  g.seconds = search.seconds;
-  g.dP_dx = gait.dP_dx;
-  return g;
-}
-
-const Gait& most_stable(const SearchResult& search) {
-  const Gait* best = &search.gaits.front();
-  for (const Gait& g : search.gaits)
-    if (g.stability.max_abs_multiplier < best->stability.max_abs_multiplier) best = &g;
-  return *best;
-}
-
-// The K section states and step periods of a period-K gait (find_command.cpp's cycle_json).
-Json cycle_json(const RepeatedStepModel& cycle, const Eigen::VectorXd& x, const Eigen::VectorXd& p,
-                const IntegratorOptions& integrator) {
-  const BranchPoint b = make_branch_point(cycle, x, p, 0.0, integrator);
-  const StepResult step = simulate_step(cycle, x, p, integrator);
-  Json states = Json::array();
-  states.push_back(std::vector<double>(x.data(), x.data() + x.size()));
-  for (const Event& e : step.events)
-    if (cycle.ends_step(e.phase) && static_cast<int>(states.size()) < cycle.steps())
-      states.push_back(std::vector<double>(e.x_plus.data(), e.x_plus.data() + e.x_plus.size()));
-  return {{"cycle_steps", cycle.steps()}, {"section_states", states}, {"step_periods", b.step_periods}};
-}
-
-void fail(FindOutcome& out, const Problem& problem, const std::string& what,
-          std::optional<FoundGait> gait = std::nullopt) {
-  out.ok = false;
-  out.failure = no_gait(problem, what);
-  out.status = gait ? gait->status : "not_found";
-  out.gait = std::move(gait);
-}
-
-void succeed(FindOutcome& out, const Problem& problem, const FoundGait& gait,
-             const Stability& stability, const Json& extra, const std::string& note) {
-  out.ok = true;
-  out.status = gait.status;
-  out.json = cli::gait_json(problem, gait, stability);
-  out.json.update(extra);
-  if (!note.empty()) out.json["note"] = note;
-  out.gait = gait;
-}
-
-// The guess of `find` (user_guess.cpp's rules): `state` belongs to the run's parameters, the
-// file's guess.state to the file's own, whose guess.period goes with it alone.
-cli::UserGuess user_guess(const Problem& problem, const FindRequest& r) {
-  cli::UserGuess guess;
-  guess.state = initial_state(problem, r.state);
-  if (r.state) {
-    guess.origin = "--state";
-    guess.params = problem.params;
-  } else {
-    guess.origin = "guess.state";
-    guess.params = problem.file_params;
-    guess.period = problem.guess_period;
+Found run_find(const PyProblem& pp, const FindKeywords& k) {
+  Found f{pp.problem, {}};
+  try {
+    const FindRequest r = request_of(f.problem, k);
+    const std::string warm_start = cli::prepare_find(f.problem, r);
+    py::gil_scoped_release release;
+    f.outcome = cli::compute_find(f.problem, r, warm_start, nullptr);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(flags_as_keywords(e.what(), kFindKeywords));
   }
-  if (r.period) {
-    if (!(*r.period > 0.0) || !std::isfinite(*r.period))
-      throw InvalidInput("period=" + format_number(*r.period) +
-                         ": must be a number > 0 (the step period)");
-    guess.period = *r.period;
-  }
-  return guess;
-}
-
-void check_request(const FindRequest& r) {
-  if (r.solver != "ipopt" && r.solver != "newton")
-    throw InvalidInput("solver='" + r.solver + "': accepted: ipopt, newton");
-  if (r.segments && *r.segments < 1)
-    throw InvalidInput("segments=" + std::to_string(*r.segments) + ": must be an integer >= 1");
-  if (r.seed && (*r.seed < 0 || *r.seed > 0xffffffffL))
-    throw InvalidInput("seed=" + std::to_string(*r.seed) + ": must be an integer >= 0");
-  if (r.cycle_steps < 1 || r.cycle_steps > 64)
-    throw InvalidInput("cycle_steps=" + std::to_string(r.cycle_steps) +
-                       ": must be an integer in [1, 64]");
-}
-
-std::string choose_warm_start(const FindRequest& r, const Problem& problem) {
-  if (!r.warm_start.empty()) {
-    if (r.warm_start != "guess" && r.warm_start != "ivp" && r.warm_start != "search")
-      throw InvalidInput("warm_start='" + r.warm_start + "': accepted: guess, ivp, search");
-    return r.warm_start;
-  }
-  return (problem.guess_state || r.state) ? "guess" : "search";
-}
-
-void find_cycle(Problem problem, const FindRequest& r, FindOutcome& out) {
-  const cli::UserGuess guess = user_guess(problem, r);
-  const auto base = problem.model;
-  const auto cycle = std::make_shared<RepeatedStepModel>(base, r.cycle_steps);
-  problem.model = cycle;
-  cli::FindArgs args;  // what find_period_k reads: the solver, and whether a period was given
-  args.solver = r.solver;
-  args.cycle_steps = r.cycle_steps;
-  if (r.period) args.period = *r.period;
-  const cli::CycleAnswer answer = cli::find_period_k(problem, *cycle, base, guess, args);
-  if (!answer.ok) return fail(out, problem, answer.failure);
-  const Stability stability =
-      analyze_stability_on_section(answer.gait.dP_dx, answer.gait.section_basis);
-  Json extra = cycle_json(*cycle, answer.gait.x, problem.params, problem.integrator);
-  extra["model"] = base->info().name;
-  succeed(out, problem, answer.gait, stability, extra, answer.note);
-}
-
-void find_by_search(const Problem& problem, FindOutcome& out) {
-  const SearchResult search = find_all_gaits(*problem.model, problem.params, problem.search,
-                                             problem.shooting, problem.integrator);
-  Json warm = {{"name", "search"}};
-  warm.update(cli::search_json(problem, search));
-  if (search.gaits.empty()) return fail(out, problem, search.message);
-  const Gait& best = most_stable(search);
-  succeed(out, problem, from_search(best, search), best.stability, {{"warm_start", warm}}, "");
-}
-
-void find_by_ivp(const Problem& problem, const FindRequest& r, FindOutcome& out) {
-  const IvpWarmStart ivp = ivp_warm_start(*problem.model, problem.params, problem.ivp, problem.integrator);
-  Json warm = {{"name", "ivp"}, {"ok", ivp.ok}, {"message", ivp.message},
-               {"events", ivp.events}, {"last_cycle", ivp.last_cycle}, {"settling", ivp.settling}};
-  if (!ivp.ok) return fail(out, problem, ivp.message);
-  // The paper's route ends in its bvp4c solve: the square problem, not anchored.
-  Problem square = problem;
-  square.shooting.anchor_to_guess = false;
-  const FoundGait gait = cli::solve_with(r.solver, square, ivp.state, ivp.period);
-  if (!gait.converged) return fail(out, problem, gait.solver + " " + gait.status + ": " + gait.message, gait);
-  const Stability stability = analyze_stability_on_section(gait.dP_dx, gait.section_basis);
-  succeed(out, problem, gait, stability, {{"warm_start", warm}}, "");
-}
-
-void find_from_guess(const Problem& problem, const FindRequest& r, FindOutcome& out) {
-  const cli::UserGuess guess = user_guess(problem, r);
-  const FoundGait gait = cli::solve_with(r.solver, problem, guess.state, guess.period);
-  if (!gait.converged) return fail(out, problem, gait.solver + " " + gait.status + ": " + gait.message, gait);
-  const Stability stability = analyze_stability_on_section(gait.dP_dx, gait.section_basis);
-  const GuessComparison check = compare_with_guess(*problem.model, guess.state, gait.x, gait.period,
-                                                   problem.params, guess.period, problem.integrator);
-  Json warm = {{"name", "guess"},
-               {"origin", guess.origin},
-               {"distance", check.distance},
-               {"expected_distance", check.expected},
-               {"guess_defect", check.guess_defect}};
-  if (guess.period) warm["period"] = *guess.period;
-  succeed(out, problem, gait, stability, {{"warm_start", warm}}, check.note);
-}
-
-FindOutcome find(const PyProblem& pp, const FindRequest& r) {
-  check_request(r);
-  Problem problem = pp.problem;
-  if (r.seed) problem.search.seed = static_cast<unsigned>(*r.seed);
-  if (r.segments) problem.shooting.segments = *r.segments;
-  const std::string warm_start = choose_warm_start(r, problem);
-  if (warm_start == "search" && r.solver == "newton")
-    throw InvalidInput("warm_start='search' polishes its candidates with ipopt; drop solver='newton'");
-  if (r.period && warm_start != "guess")
-    throw InvalidInput("period goes with a guess (state or guess.state), not warm_start='" +
-                       warm_start + "'");
-  if (r.cycle_steps > 1 && warm_start != "guess")
-    throw InvalidInput("cycle_steps needs a guess (guess.state or state): the search and "
-                       "the ivp route give period-one gaits");
-  FindOutcome out;
-  out.cycle_steps = r.cycle_steps;
-  if (r.cycle_steps > 1)
-    find_cycle(problem, r, out);
-  else if (warm_start == "search")
-    find_by_search(problem, out);
-  else if (warm_start == "ivp")
-    find_by_ivp(problem, r, out);
-  else
-    find_from_guess(problem, r, out);
-  return out;
+  return f;
 }
 
 // A failed solve as the Python result's JSON: what the CLI would have said, and the solver's
@@ -237,7 +89,7 @@ Json failure_json(const Problem& problem, const FindOutcome& out) {
   Json j = {{"model", info.name},
             {"params", cli::params_json(problem)},
             {"state_names", info.state_names},
-            {"failure", out.failure}};
+            {"failure", no_gait(problem, out.failure)}};
   if (out.gait) {
     const FoundGait& g = *out.gait;
     Json solver = {{"name", g.solver}, {"status", g.status}, {"message", g.message},
@@ -251,52 +103,50 @@ Json failure_json(const Problem& problem, const FindOutcome& out) {
 
 py::dict find_py(const PyProblem& pp, const std::string& solver,
                  const std::optional<Eigen::VectorXd>& state, const std::optional<double>& period,
-                 const std::optional<int>& segments, const std::string& warm_start,
-                 const std::optional<long>& seed, int cycle_steps) {
-  FindRequest r;
-  r.solver = solver;
-  r.state = state;
-  r.period = period;
-  r.segments = segments;
-  r.warm_start = warm_start;
-  r.seed = seed;
-  r.cycle_steps = cycle_steps;
-  FindOutcome out;
-  {
-    py::gil_scoped_release release;
-    out = find(pp, r);
+                 const std::optional<std::int64_t>& segments, const std::string& warm_start,
+                 const std::optional<std::int64_t>& seed, std::int64_t cycle_steps) {
+  FindKeywords k;
+  k.solver = solver;
+  k.state = state;
+  k.period = period;
+  k.segments = segments;
+  k.warm_start = warm_start;
+  k.seed = seed;
+  k.cycle_steps = cycle_steps;
+  const Found f = run_find(pp, k);
+  const FindOutcome& out = f.outcome;
+  Json json;
+  if (out.ok) {
+    const Problem shown = cli::shown_problem(f.problem, out);
+    json = cli::gait_json(shown, *out.gait, out.stability);
+    json.update(out.extra);
+    if (!out.note.empty()) json["note"] = out.note;
+  } else {
+    json = failure_json(f.problem, out);
   }
   py::dict d;
   d["converged"] = out.ok;
-  d["status"] = out.status;
-  d["failure"] = out.failure;
-  d["cycle_steps"] = out.cycle_steps;
-  d["json"] = to_python(out.ok ? out.json : failure_json(pp.problem, out));
+  d["status"] = out.gait ? out.gait->status : std::string("not_found");
+  d["failure"] = out.ok ? std::string() : no_gait(f.problem, out.failure);
+  d["cycle_steps"] = static_cast<int>(cycle_steps);
+  d["json"] = to_python(json);
   d["jacobian"] = out.gait ? to_numpy(out.gait->dP_dx) : py::none();
   return d;
 }
 
-py::dict find_all_py(const PyProblem& pp, const std::optional<long>& seed) {
-  if (seed && (*seed < 0 || *seed > 0xffffffffL))
-    throw InvalidInput("seed=" + std::to_string(*seed) + ": must be an integer >= 0");
-  Problem problem = pp.problem;
-  if (seed) problem.search.seed = static_cast<unsigned>(*seed);
-  SearchResult search;
-  Json json;
-  {
-    py::gil_scoped_release release;
-    search = find_all_gaits(*problem.model, problem.params, problem.search, problem.shooting,
-                            problem.integrator);
-    Json warm = {{"name", "search"}};
-    warm.update(cli::search_json(problem, search));
-    json = cli::gaits_json(problem, search, warm);
-  }
+py::dict find_all_py(const PyProblem& pp, const std::optional<std::int64_t>& seed) {
+  FindKeywords k;
+  k.seed = seed;
+  k.all = true;
+  const Found f = run_find(pp, k);
+  const SearchResult& search = *f.outcome.search;
+  const Json json = cli::gaits_json(f.problem, search, f.outcome.search_warm);
   py::list jacobians;
   for (const Gait& g : search.gaits) jacobians.append(to_numpy(g.dP_dx));
   py::dict d;
   d["json"] = to_python(json);
   d["jacobians"] = jacobians;
-  d["failure"] = search.gaits.empty() ? no_gait(problem, search.message) : std::string();
+  d["failure"] = search.gaits.empty() ? no_gait(f.problem, search.message) : std::string();
   return d;
 }
 

@@ -7,20 +7,24 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
 #include "binding_common.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/simulation.hpp"
+#include "limits.hpp"
 #include "report.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle::python {
 namespace {
 
-py::dict simulate_py(const PyProblem& pp, int steps, const std::optional<Eigen::VectorXd>& state) {
-  if (steps < 1)
-    throw InvalidInput("steps=" + std::to_string(steps) + ": must be an integer >= 1");
+py::dict simulate_py(const PyProblem& pp, std::int64_t steps_asked,
+                     const std::optional<Eigen::VectorXd>& state) {
+  // The rule of simulate's --steps, named by the keyword.
+  const int steps = static_cast<int>(schema::check("steps", steps_asked, limits::kSimulateSteps));
   const Problem& problem = pp.problem;
   const Eigen::VectorXd x0 = initial_state(problem, state);
   const ModelInfo& info = problem.model->info();

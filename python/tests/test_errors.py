@@ -7,6 +7,7 @@ SolverError (a RuntimeError) only with raise_on_failure=True.
 """
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -73,26 +74,37 @@ def test_dict_problems_are_checked_like_files():
     assert np.array_equal(p.guess_state, [0.2, 0.4, -0.2, -0.015])
 
 
-def flag_as_keyword(message, flag, keyword):
-    return message.replace(flag + " '", keyword + "='").replace(flag + " ", keyword + "=")
+# find's flags and the keywords the bindings take for them.
+FIND_KEYWORDS = {"--warm-start": "warm_start", "--cycle-steps": "cycle_steps", "--solver": "solver",
+                 "--segments": "segments", "--period": "period", "--state": "state", "--seed": "seed"}
 
 
-# The CLI's flag messages moved to the schema's form (`--FLAG = VALUE: must be ...`,
-# issue 14) after these bindings copied the old ones; until the bindings call the same
-# checks (issue 15's follow-up), the argument messages differ in form: the bindings still
-# raise InvalidInput for each (test_argument_errors_raise_invalid_input below).
-@pytest.mark.skip(reason="CLI flag messages changed form in the hardening merge; bindings not yet updated")
+def as_keywords(message):
+    """The CLI's message with each flag written as the keyword: "--segments = 0: ..." ->
+    "segments = 0: ..."."""
+    for flag, keyword in FIND_KEYWORDS.items():
+        message = message.replace(flag, keyword)
+    return message
+
+
+# The bindings check their arguments by the rules of the CLI's flags and run `find`'s own
+# checks between them (src/cli/find_outcome.cpp): the same words, each flag as its keyword.
 @pytest.mark.parametrize("flags, kwargs", [
     (["--solver", "bfgs"], {"solver": "bfgs"}),
     (["--segments", "0"], {"segments": 0}),
+    (["--segments", "1001"], {"segments": 1001}),
     (["--cycle-steps", "65"], {"cycle_steps": 65}),
     (["--warm-start", "magic"], {"warm_start": "magic"}),
+    (["--period", "-1"], {"period": -1.0}),
+    (["--seed", "4294967296"], {"seed": 4294967296}),
+    (["--solver", "newton", "--warm-start", "search"], {"solver": "newton", "warm_start": "search"}),
+    (["--warm-start", "ivp", "--period", "3.9"], {"warm_start": "ivp", "period": 3.9}),
+    (["--warm-start", "ivp", "--cycle-steps", "2"], {"warm_start": "ivp", "cycle_steps": 2}),
 ])
 def test_argument_errors_have_the_clis_message(simplest, flags, kwargs):
     with pytest.raises(gc.InvalidInput) as e:
         gc.find(simplest, **kwargs)
-    keyword = next(iter(kwargs))
-    assert str(e.value) == flag_as_keyword(cli_error("find", simplest, *flags), flags[0], keyword)
+    assert str(e.value) == as_keywords(cli_error("find", simplest, *flags))
 
 
 def test_option_errors_have_the_clis_message(simplest, tmp_path):
@@ -137,11 +149,11 @@ def test_combinations_the_cli_refuses(simplest):
         gc.find(simplest, solver="newton", warm_start="search")
     with pytest.raises(gc.InvalidInput, match="period goes with a guess"):
         gc.find(simplest, warm_start="ivp", period=3.9)
-    with pytest.raises(gc.InvalidInput, match=r"period=-1: must be a number > 0"):
+    with pytest.raises(gc.InvalidInput, match=r"period = -1: must be"):
         gc.find(simplest, period=-1)
-    with pytest.raises(gc.InvalidInput, match="steps=0: must be an integer >= 1"):
+    with pytest.raises(gc.InvalidInput, match="steps = 0: must be an integer in"):
         gc.simulate(simplest, steps=0)
-    with pytest.raises(gc.InvalidInput, match="method='secant': accepted: arclength, natural"):
+    with pytest.raises(gc.InvalidInput, match="method = 'secant': must be one of arclength or natural"):
         gc.continue_(simplest, "gamma", 0.009, 0.01, method="secant")
     with pytest.raises(gc.InvalidInput, match=r"give param, start and stop"):
         gc.continue_(simplest, "gamma")
@@ -161,10 +173,58 @@ def test_basin_argument_errors(simplest):
         gc.basin(simplest, [good, good])
     with pytest.raises(gc.InvalidInput, match="is a grid axis"):
         gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], fix={"theta_st_dot": -0.2})
-    with pytest.raises(gc.InvalidInput, match=r"tolerance=1e-14: walks cannot settle"):
+    with pytest.raises(gc.InvalidInput, match=r"tolerance = 1e-14: must be above .*: walks cannot settle"):
         gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], tolerance=1e-14)
-    with pytest.raises(gc.InvalidInput, match=r"threads=0: accepted: an integer in \[1, 1024\]"):
+    with pytest.raises(gc.InvalidInput, match=r"threads = 0: must be an integer in \[1, 1024\]"):
         gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), good], threads=0)
+
+
+# basin's --steps, --tolerance and --threads and the keywords for them: the same rules, the
+# same words (the grid is a list of tuples here, NAME=LO:HI:N strings there).
+@pytest.mark.parametrize("flag, value, keyword", [
+    ("--steps", "0", "steps"), ("--steps", "100001", "steps"), ("--tolerance", "-1", "tolerance"),
+    ("--tolerance", "1e-14", "tolerance"), ("--threads", "0", "threads"), ("--threads", "1025", "threads"),
+])
+def test_basin_argument_errors_have_the_clis_message(simplest, tmp_path, flag, value, keyword):
+    cli = cli_error("basin", simplest, "--grid", "theta_st=0.19:0.21:3", "--grid", "theta_st_dot=-0.21:-0.19:3",
+                    flag, value, "--out", tmp_path / "b.csv")
+    number = float(value) if keyword == "tolerance" else int(value)
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.basin(simplest, [("theta_st", 0.19, 0.21, 3), ("theta_st_dot", -0.21, -0.19, 3)],
+                 **{keyword: number})
+    assert str(e.value) == cli.replace(flag, keyword)
+
+
+# continue's flags and the keywords for them (--from and --to are start and stop).
+CONTINUE_KEYWORDS = [("--param", "param"), ("--from", "start"), ("--to", "stop"),
+                     ("--min-step", "min_step"), ("--max-step", "max_step"), ("--step", "step"),
+                     ("--method", "method"), ("--cycle-steps", "cycle_steps"),
+                     ("--cascade", "cascade"), ("--state", "state")]
+
+
+@pytest.mark.parametrize("flags, kwargs", [
+    (["--step", "0"], {"step": 0.0}),
+    (["--min-step", "0.1", "--max-step", "0.01"], {"min_step": 0.1, "max_step": 0.01}),
+    (["--step", "0.5", "--max-step", "0.01"], {"step": 0.5, "max_step": 0.01}),
+    (["--method", "secant"], {"method": "secant"}),
+    (["--cycle-steps", "4", "--cascade", "2"], {"cycle_steps": 4, "cascade": 2}),
+    (["--cascade", "65"], {"cascade": 65}),
+])
+def test_continue_argument_errors_have_the_clis_message(simplest, flags, kwargs):
+    cli = cli_error("continue", simplest, "--param", "gamma", "--from", "0.009", "--to", "0.01", *flags)
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.continue_(simplest, "gamma", 0.009, 0.01, **kwargs)
+    expected = cli
+    for flag, keyword in CONTINUE_KEYWORDS:
+        expected = re.sub(re.escape(flag) + r"(?![\w-])", keyword, expected)
+    assert str(e.value) == expected
+
+
+def test_simulate_steps_have_the_clis_message(simplest):
+    for value in (0, 100001):
+        with pytest.raises(gc.InvalidInput) as e:
+            gc.simulate(simplest, steps=value)
+        assert str(e.value) == cli_error("simulate", simplest, "--steps", str(value)).replace("--steps", "steps")
 
 
 def test_no_gait_is_a_status_or_a_solver_error(simplest):

@@ -1,7 +1,5 @@
 // gaitcycle basin: which start states on the section walk into the problem's gait.
 
-#include <sched.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include "atomic_file_writer.hpp"
 #include "basin_csv.hpp"
 #include "basin_flags.hpp"
+#include "basin_summary.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "echo.hpp"
@@ -20,6 +19,7 @@
 #include "gaitcycle/basin.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/stability.hpp"
+#include "limits.hpp"
 #include "progress_reporter.hpp"
 #include "report.hpp"
 #include "schema.hpp"
@@ -27,17 +27,6 @@
 
 namespace gaitcycle::cli {
 namespace {
-
-// A typo guard: more threads than this would only oversubscribe any machine we run on.
-constexpr long kMaxThreads = 1024;
-
-// Every core this process may run on: its affinity mask (a Slurm job's allocation), not
-// the whole machine.
-int available_cores() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 struct ParsedFlags {
   BasinSpec spec;
@@ -65,80 +54,16 @@ ParsedFlags parse_flags(const BasinArgs& args, const ModelInfo& info) {
       if (earlier.first == fixed.first) throw InvalidInput("--fix = " + echo_text(fix) + ": " + name + " is fixed twice: must be fixed once");
     flags.spec.fixed.push_back(fixed);
   }
-  flags.spec.steps = static_cast<int>(schema::flag_integer(
-      "--steps", args.steps, schema::integers(1, BasinSpec::kMaxSteps, "steps walked from each start")));
-  flags.spec.tolerance = schema::flag_number(
-      "--tolerance", args.tolerance, schema::above(0.0, "max-norm distance to the fixed point"));
+  flags.spec.steps = static_cast<int>(schema::flag_integer("--steps", args.steps, limits::kBasinSteps));
+  flags.spec.tolerance = schema::flag_number("--tolerance", args.tolerance, limits::kBasinTolerance);
   flags.threads = args.threads.empty()
                       ? available_cores()
-                      : static_cast<int>(schema::flag_integer(
-                            "--threads", args.threads,
-                            schema::integers(1, kMaxThreads, "more would only oversubscribe the machine")));
+                      : static_cast<int>(schema::flag_integer("--threads", args.threads, limits::kBasinThreads));
   if (!args.shard.empty()) flags.shard = parse_shard_flag(args.shard);
   if (args.out.empty()) throw InvalidInput("--out is required: the CSV file the rows go to");
   if (check_output_path(args.out) != OutputFormat::kCsv)
     throw InvalidInput("--out = " + echo_text(args.out) + ": the basin is a table: must end in .csv (--json prints the summary)");
   return flags;
-}
-
-// Iterates near the fixed point obey d' <= |mu| d + r (r: the map's residual there), so a
-// walk gets no closer than about r / (1 - |mu|). A tolerance within 10x of that floor
-// would be decided by the solver's residual, not by the dynamics.
-std::string two_digits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
-  return text;
-}
-
-void check_tolerance_floor(double tolerance, const FoundGait& gait, const Stability& stability) {
-  if (!stability.stable) return;
-  const double floor = gait.residual / (1.0 - stability.max_abs_multiplier);
-  if (tolerance <= 10.0 * floor)
-    schema::reject("--tolerance", format_number(tolerance),
-                   "above " + two_digits(10.0 * floor) + ": walks cannot settle closer to this gait than about " +
-                       two_digits(floor) + " (its residual / (1 - max |multiplier|))");
-}
-
-nlohmann::ordered_json summary_json(const Problem& problem, const ParsedFlags& flags,
-                                    const FoundGait& gait, const Stability& stability,
-                                    const BasinRun& run, const std::string& out) {
-  const ModelInfo& info = problem.model->info();
-  const std::vector<long> counts = count_outcomes(run.points);
-  nlohmann::ordered_json counts_json = nlohmann::ordered_json::object();
-  for (int o = 0; o < kBasinOutcomeCount; ++o)
-    counts_json[to_string(static_cast<BasinOutcome>(o))] = counts[o];
-  auto axis_json = [&](const BasinAxis& axis) {
-    return nlohmann::ordered_json{{"name", info.state_names[axis.coordinate]},
-                                  {"lo", axis.lo}, {"hi", axis.hi}, {"count", axis.count}};
-  };
-  nlohmann::ordered_json fixed = nlohmann::ordered_json::object();
-  for (const auto& [coordinate, value] : flags.spec.fixed) fixed[info.state_names[coordinate]] = value;
-  const long computed = static_cast<long>(run.points.size());
-  const double rate = run.seconds > 0.0 ? computed / run.seconds : 0.0;
-  return {{"model", info.name},
-          {"params", params_json(problem)},
-          {"state_names", info.state_names},
-          {"fixed_point", std::vector<double>(gait.x.data(), gait.x.data() + gait.x.size())},
-          {"period", gait.period},
-          {"stable", stability.stable},
-          {"max_abs_multiplier", stability.max_abs_multiplier},
-          {"grid", {axis_json(flags.spec.first), axis_json(flags.spec.second)}},
-          {"fixed", fixed},
-          {"steps", flags.spec.steps},
-          {"tolerance", flags.spec.tolerance},
-          {"points", flags.spec.point_count()},
-          {"shard", {{"index", flags.shard.index}, {"count", flags.shard.count}}},
-          {"part_points", run.part_size},
-          {"computed", computed},
-          {"interrupted", run.interrupted},
-          {"counts", counts_json},
-          {"converged_fraction",
-           computed > 0 ? static_cast<double>(counts[0]) / computed : 0.0},
-          {"threads", flags.threads},
-          {"seconds", run.seconds},
-          {"points_per_second", rate},
-          {"points_per_second_per_thread", rate / flags.threads},
-          {"out", out}};
 }
 
 void print_summary(std::ostream& out, const nlohmann::ordered_json& s) {
@@ -208,7 +133,7 @@ int run_basin(const BasinArgs& args) {
     return kExitNoGait;
   }
   const Stability stability = analyze_stability(*problem.model, gait->x, problem.params, gait->dP_dx);
-  check_tolerance_floor(flags.spec.tolerance, *gait, stability);
+  check_tolerance_floor("--tolerance", flags.spec.tolerance, *gait, stability);
   if (!stability.stable && !args.quiet)
     std::cerr << "gaitcycle basin: note: the gait is unstable (max |multiplier| "
               << format_number(stability.max_abs_multiplier)
@@ -235,7 +160,8 @@ int run_basin(const BasinArgs& args) {
   if (run.interrupted) file.write(interrupted_line(static_cast<long>(run.points.size()), run.part_size));
   file.commit();
 
-  const auto summary = summary_json(problem, flags, *gait, stability, run, args.out);
+  const auto summary = basin_summary_json(problem, flags.spec, flags.shard, flags.threads, *gait,
+                                          stability, run, args.out);
   if (args.json)
     std::cout << summary.dump(2) << "\n";
   else

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "commands.hpp"
+#include "cli_common.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/gait_search.hpp"
@@ -52,10 +52,9 @@ DrawnGaitAnswer find_drawn_gait(const Problem& problem, const std::optional<std:
                                 const std::string& solver) {
   DrawnGaitAnswer answer;
   if (state || problem.guess_state) {
-    FindArgs args;
-    args.state = state;
-    args.solver = solver;
-    const UserGuess guess = user_guess(problem, args);
+    std::optional<Eigen::VectorXd> x;
+    if (state) x = parse_state(*state, problem.model->info().state_dim(), "--state");
+    const UserGuess guess = user_guess(problem, x, std::nullopt);
     const FoundGait gait = solve_with(solver, problem, guess.state, guess.period);
     if (!gait.converged) {
       answer.failure = gait.solver + " " + gait.status + ": " + gait.message;

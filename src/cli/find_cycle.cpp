@@ -57,7 +57,7 @@ FoundGait polish(const Problem& problem, const HybridModel& base, const Eigen::V
 
 CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel& cycle,
                           std::shared_ptr<const HybridModel> base, const UserGuess& guess,
-                          const FindArgs& args) {
+                          const FindRequest& args) {
   const Problem& problem = cycle_problem;
   const int k = cycle.steps();
   CycleAnswer answer;

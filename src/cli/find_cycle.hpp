@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "commands.hpp"
+#include "find_request.hpp"
 #include "found_gait.hpp"
 #include "gaitcycle/problem.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
@@ -25,6 +25,6 @@ struct CycleAnswer {
 /// `cycle_problem` is the problem with its model replaced by `cycle` (K steps as one).
 CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel& cycle,
                           std::shared_ptr<const HybridModel> base, const UserGuess& guess,
-                          const FindArgs& args);
+                          const FindRequest& request);
 
 }  // namespace gaitcycle::cli

@@ -1,23 +1,29 @@
 #include "user_guess.hpp"
 
-#include "cli_common.hpp"
-#include "format.hpp"
+#include "echo.hpp"
 #include "gaitcycle/errors.hpp"
 
 namespace gaitcycle::cli {
 
-UserGuess user_guess(const Problem& problem, const FindArgs& args) {
+UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd>& state,
+                     std::optional<double> period) {
   UserGuess guess;
-  guess.state = initial_state(problem, args.state);
-  if (args.state) {
+  if (state) {
+    guess.state = *state;
     guess.origin = "--state";
     guess.params = problem.params;
-  } else {
+  } else if (problem.guess_state) {
+    guess.state = *problem.guess_state;
     guess.origin = "guess.state";
     guess.params = problem.file_params;
     guess.period = problem.guess_period;
+  } else {
+    const int n = problem.model->info().state_dim();
+    throw InvalidInput(echo_path(problem.source) +
+                       ": guess.state: missing, and no --state given (accepted: " +
+                       std::to_string(n) + " numbers, the state just after heel strike)");
   }
-  if (args.period) guess.period = *args.period;  // checked > 0 with the flag
+  if (period) guess.period = *period;
   return guess;
 }
 

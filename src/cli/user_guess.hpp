@@ -8,7 +8,6 @@
 #include <optional>
 #include <string>
 
-#include "commands.hpp"
 #include "gaitcycle/problem.hpp"
 
 namespace gaitcycle::cli {
@@ -20,7 +19,9 @@ struct UserGuess {
   std::string origin;            ///< "--state" or "guess.state"
 };
 
-/// Throws InvalidInput when there is no guess, or --period is not a number > 0.
-UserGuess user_guess(const Problem& problem, const FindArgs& args);
+/// `state` is --state (of the model's size, checked by its parser), `period` --period
+/// (> 0, checked likewise). Throws InvalidInput when there is no guess at all.
+UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd>& state,
+                     std::optional<double> period);
 
 }  // namespace gaitcycle::cli
