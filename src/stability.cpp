@@ -4,6 +4,8 @@
 #include <Eigen/Householder>
 #include <Eigen/QR>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "gaitcycle/errors.hpp"
@@ -38,6 +40,12 @@ Stability analyze_stability(const Eigen::MatrixXd& dP_dx, const Eigen::VectorXd&
 
 Stability analyze_stability_on_section(const Eigen::MatrixXd& dP_dx,
                                        const Eigen::MatrixXd& section_basis) {
+  const Eigen::Index n = dP_dx.rows();
+  if (dP_dx.cols() != n || section_basis.rows() != n || section_basis.cols() != n - 1)
+    throw std::invalid_argument("analyze_stability_on_section: dP_dx is " + std::to_string(n) +
+                                " x " + std::to_string(dP_dx.cols()) + " and the section basis " +
+                                std::to_string(section_basis.rows()) + " x " +
+                                std::to_string(section_basis.cols()) + "; accepted: n x n and n x (n - 1)");
   Stability s;
   s.multipliers = sort_by_modulus(Eigen::EigenSolver<Eigen::MatrixXd>(dP_dx, false).eigenvalues());
   // The step map sends everything into the section's tangent space V (n - 1 dims): in the

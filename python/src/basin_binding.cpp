@@ -9,13 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdint>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "basin_summary.hpp"
 #include "binding_common.hpp"
@@ -120,51 +114,17 @@ py::dict basin_py(const PyProblem& pp, const std::vector<Axis>& grid,
   std::optional<cli::FoundGait> gait;
   Stability stability;
   BasinRun run;
-  std::exception_ptr error;
-  std::optional<py::error_already_set> interrupt;
-  {
-    py::gil_scoped_release release;
+  // Ctrl-C stops the workers between points and raises KeyboardInterrupt.
+  run_interruptibly([&](const StopRequest& should_stop) {
     gait = cli::default_gait(problem, warm_start, failure);
-    if (gait) {
-      stability = analyze_stability(*problem.model, gait->x, problem.params, gait->dP_dx);
-      cli::check_tolerance_floor("tolerance", spec.tolerance, *gait, stability);
-      // The grid on a thread of its own, so that this one can watch for Ctrl-C.
-      std::atomic<bool> stop{false};
-      BasinRunOptions options;
-      options.threads = threads;
-      options.should_stop = [&stop] { return stop.load(std::memory_order_relaxed); };
-      std::mutex mutex;
-      std::condition_variable finished;
-      bool done = false;
-      std::thread worker([&] {
-        try {
-          run = compute_basin(*problem.model, problem.params, gait->x, spec, problem.integrator, options);
-        } catch (...) {
-          error = std::current_exception();
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        done = true;
-        finished.notify_all();
-      });
-      std::unique_lock<std::mutex> lock(mutex);
-      while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) {
-        if (interrupt) continue;
-        lock.unlock();
-        {
-          py::gil_scoped_acquire acquire;
-          if (PyErr_CheckSignals() != 0) {
-            interrupt.emplace();  // fetches the pending KeyboardInterrupt
-            stop = true;
-          }
-        }
-        lock.lock();
-      }
-      lock.unlock();
-      worker.join();
-    }
-  }
-  if (interrupt) throw std::move(*interrupt);
-  if (error) std::rethrow_exception(error);
+    if (!gait) return;
+    stability = analyze_stability(*problem.model, gait->x, problem.params, gait->dP_dx);
+    cli::check_tolerance_floor("tolerance", spec.tolerance, *gait, stability);
+    BasinRunOptions options;
+    options.threads = threads;
+    options.should_stop = should_stop;
+    run = compute_basin(*problem.model, problem.params, gait->x, spec, problem.integrator, options);
+  });
 
   py::dict d;
   if (!gait) {

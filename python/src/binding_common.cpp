@@ -1,6 +1,13 @@
 #include <pybind11/numpy.h>
 
+#include <atomic>
 #include <cctype>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <cmath>
 #include <cstring>
 
@@ -80,6 +87,46 @@ Eigen::VectorXd initial_state(const Problem& problem, const std::optional<Eigen:
   throw InvalidInput(problem.source +
                      ": 'guess.state' is missing and no state was given (accepted: " +
                      std::to_string(n) + " numbers, the state just after heel strike)");
+}
+
+void run_interruptibly(const std::function<void(const StopRequest& should_stop)>& work) {
+  std::atomic<bool> stop{false};
+  const StopRequest should_stop = [&stop] { return stop.load(std::memory_order_relaxed); };
+  std::exception_ptr error;
+  std::optional<py::error_already_set> interrupt;
+  {
+    py::gil_scoped_release release;
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::thread worker([&] {
+      try {
+        work(should_stop);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+      finished.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) {
+      if (interrupt) continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire acquire;
+        if (PyErr_CheckSignals() != 0) {
+          interrupt.emplace();  // fetches the pending KeyboardInterrupt
+          stop = true;
+        }
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupt) throw std::move(*interrupt);
+  if (error) std::rethrow_exception(error);
 }
 
 std::string flags_as_keywords(std::string message,

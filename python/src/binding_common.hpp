@@ -11,6 +11,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "gaitcycle/model_registry.hpp"
 #include "gaitcycle/problem.hpp"
+#include "gaitcycle/stop.hpp"
 
 namespace gaitcycle::python {
 
@@ -64,6 +66,13 @@ Eigen::VectorXd initial_state(const Problem& problem, const std::optional<Eigen:
 /// A flag is replaced only as a whole word ("--to" is not "--tolerance").
 std::string flags_as_keywords(std::string message,
                               const std::vector<std::pair<std::string, std::string>>& flags);
+
+/// Runs `work(should_stop)` without the GIL on a thread of its own, while the calling
+/// thread (which holds the GIL) checks for Ctrl-C every 100 ms: on a signal `should_stop`
+/// turns true (the library's searches, continuations and basins then end early), and once
+/// `work` has returned the pending KeyboardInterrupt is raised; `work`'s own exception is
+/// rethrown as it was.
+void run_interruptibly(const std::function<void(const StopRequest& should_stop)>& work);
 
 void bind_problem(py::module_& m);
 void bind_solve(py::module_& m);

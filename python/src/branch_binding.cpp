@@ -68,8 +68,10 @@ py::dict continue_py(const PyProblem& pp, const std::optional<std::string>& para
                                               method, cycle_steps, cascade, state);
     const cli::PreparedContinuation prepared = cli::prepare_continuation(problem, r);
     parameter = prepared.options.parameter;
-    py::gil_scoped_release release;
-    out = cli::compute_continuation(problem, r, prepared, nullptr);
+    // Ctrl-C ends the search for the start or a branch early and raises KeyboardInterrupt.
+    run_interruptibly([&](const StopRequest& should_stop) {
+      out = cli::compute_continuation(problem, r, prepared, should_stop);
+    });
   } catch (const InvalidInput& e) {
     throw InvalidInput(flags_as_keywords(e.what(), kContinueKeywords));
   }

@@ -74,8 +74,10 @@ Found run_find(const PyProblem& pp, const FindKeywords& k) {
   try {
     const FindRequest r = request_of(f.problem, k);
     const std::string warm_start = cli::prepare_find(f.problem, r);
-    py::gil_scoped_release release;
-    f.outcome = cli::compute_find(f.problem, r, warm_start, nullptr);
+    // Ctrl-C ends a search early and raises KeyboardInterrupt (the solves take milliseconds).
+    run_interruptibly([&](const StopRequest& should_stop) {
+      f.outcome = cli::compute_find(f.problem, r, warm_start, should_stop);
+    });
   } catch (const InvalidInput& e) {
     throw InvalidInput(flags_as_keywords(e.what(), kFindKeywords));
   }

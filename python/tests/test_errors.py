@@ -153,7 +153,7 @@ def test_combinations_the_cli_refuses(simplest):
         gc.find(simplest, period=-1)
     with pytest.raises(gc.InvalidInput, match="steps = 0: must be an integer in"):
         gc.simulate(simplest, steps=0)
-    with pytest.raises(gc.InvalidInput, match="method = 'secant': must be one of arclength or natural"):
+    with pytest.raises(gc.InvalidInput, match='method = "secant": must be one of arclength or natural'):
         gc.continue_(simplest, "gamma", 0.009, 0.01, method="secant")
     with pytest.raises(gc.InvalidInput, match=r"give param, start and stop"):
         gc.continue_(simplest, "gamma")

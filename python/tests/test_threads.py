@@ -10,6 +10,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import gaitcycle as gc
 from conftest import without_timing
@@ -98,16 +99,17 @@ def test_basin_is_the_same_on_one_and_two_threads(simplest):
     assert np.array_equal(one.distance, two.distance, equal_nan=True)
 
 
-def test_ctrl_c_stops_a_basin(simplest):
-    """SIGINT during a basin stops its workers and raises KeyboardInterrupt at once."""
+def interrupted_after_a_second(simplest, prepare, call):
+    """Runs `call` in a fresh Python after `prepare`, sends SIGINT a second into it; returns
+    what the script printed: "interrupted SECONDS" if KeyboardInterrupt ended the call."""
     script = f"""
-import sys, time, gaitcycle as gc
+import time, gaitcycle as gc
 p = gc.load_problem({simplest!r})
-gc.find(p)  # the gait first, so that the grid is what is running when the signal comes
+{prepare}
 print("start", flush=True)
 begin = time.perf_counter()
 try:
-    gc.basin(p, [("theta_st", 0.15, 0.25, 2000), ("theta_st_dot", -0.3, -0.1, 2000)])
+    {call}
     print("finished", flush=True)
 except KeyboardInterrupt:
     print("interrupted %.3f" % (time.perf_counter() - begin), flush=True)
@@ -119,6 +121,29 @@ except KeyboardInterrupt:
     process.send_signal(signal.SIGINT)
     out, _ = process.communicate(timeout=60)
     assert process.returncode == 0
+    return out
+
+
+def test_ctrl_c_stops_a_basin(simplest):
+    """SIGINT during a basin stops its workers and raises KeyboardInterrupt at once."""
+    # The gait first, so that the grid is what is running when the signal comes.
+    out = interrupted_after_a_second(
+        simplest, "gc.find(p)",
+        'gc.basin(p, [("theta_st", 0.15, 0.25, 2000), ("theta_st_dot", -0.3, -0.1, 2000)])')
     word, seconds = out.split()
     # A 2000 x 2000 grid takes minutes; stopped within a second or two of the signal.
+    assert word == "interrupted" and float(seconds) < 10, out
+
+
+@pytest.mark.parametrize("call", [
+    # 10000 starts take minutes; the search stops between starts.
+    'gc.find_all(p, search={"starts": 10000})',
+    # 1e5 points of 1e-7 each take minutes; the branch stops between points.
+    'gc.continue_(p.with_options(continuation={"param": "gamma", "from": 0.009, "to": 0.019, '
+    '"step": 1e-7, "min_step": 1e-8, "max_step": 1e-7, "max_points": 100000}))',
+])
+def test_ctrl_c_stops_a_search_and_a_continuation(simplest, call):
+    """SIGINT during find_all or continue_ ends the library's run early: KeyboardInterrupt."""
+    out = interrupted_after_a_second(simplest, "", call)
+    word, seconds = out.split()
     assert word == "interrupted" and float(seconds) < 10, out

@@ -52,13 +52,15 @@ FindOutcome failed(std::string why, std::optional<FoundGait> gait = std::nullopt
   return out;
 }
 
+// A solver's gait (its stability from its Jacobian on the section).
 FindOutcome succeeded(std::shared_ptr<const HybridModel> model, const FoundGait& gait, Json extra,
-                      std::string note = "", std::string trailer = "") {
+                      std::string note = "", std::string trailer = "",
+                      std::optional<Stability> stability = std::nullopt) {
   FindOutcome out;
   out.ok = true;
   out.model = std::move(model);
   out.gait = gait;
-  out.stability = analyze_stability_on_section(gait.dP_dx, gait.section_basis);
+  out.stability = stability ? *stability : analyze_stability_on_section(gait.dP_dx, gait.section_basis);
   out.extra = std::move(extra);
   out.note = std::move(note);
   out.trailer = std::move(trailer);
@@ -101,8 +103,8 @@ FindOutcome find_by_search(const Problem& problem, const FindRequest& request,
       if (g.stability.max_abs_multiplier < best->stability.max_abs_multiplier) best = &g;
     out = succeeded(problem.model, from_search(*best, search), {{"warm_start", warm}}, "",
                     "warm start: search (" + std::to_string(search.gaits.size()) +
-                        " gait(s); this is the most stable; --all lists them)");
-    out.stability = best->stability;
+                        " gait(s); this is the most stable; --all lists them)",
+                    best->stability);
   }
   out.search = search;
   out.search_warm = warm;
