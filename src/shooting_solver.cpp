@@ -448,14 +448,14 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
       }));
     cache.push_back(std::move(made));
     entry = cache.end() - 1;
-  } else {
-    // The same options, set afresh: a solve may have changed none, but Initialize reads them.
-    Ipopt::OptionsList& list = *entry->app->Options();
-    list.clear();
-    configure(list, prototype, overrides);
-    if (entry->app->Initialize() != Ipopt::Solve_Succeeded) {
-      cache.erase(entry);
-      throw InvalidInput("ipopt options: rejected by Ipopt (" + prototype.errors() + ")");
+  } else if (const int level = console_level(overrides); level > 0) {
+    // A kept application holds its own options (they are part of its key) and needs no
+    // Initialize again, but the console journal is the prototype's, shared with the other
+    // applications cloned from it: its print level is this solve's again (Initialize's job).
+    const Ipopt::SmartPtr<Ipopt::Journal> console = prototype->Jnlst()->GetJournal("console");
+    if (Ipopt::IsValid(console)) {
+      console->SetAllPrintLevels(static_cast<Ipopt::EJournalLevel>(level));
+      console->SetPrintLevel(Ipopt::J_DBG, Ipopt::J_NONE);
     }
   }
   static unsigned long uses = 0;
