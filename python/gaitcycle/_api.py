@@ -41,9 +41,14 @@ def _integer(value, name):
     if isinstance(value, bool):
         raise TypeError(f"{name} must be an integer, got {value!r}")
     try:
-        return operator.index(value)
+        value = operator.index(value)
     except TypeError:
         raise TypeError(f"{name} must be an integer, got {value!r}") from None
+    # The library's integers are 64-bit: a larger one is out of every accepted range.
+    if not -2**63 <= value < 2**63:
+        raise InvalidInput(f"{name} = {value}: must be an integer of at most 64 bits "
+                           f"(and in the argument's range)")
+    return value
 
 
 def _number(value, name):

@@ -133,6 +133,13 @@ def test_state_errors(simplest):
         gc.simulate({"model": "simplest"})
 
 
+def test_integers_beyond_64_bits_are_invalid_input(simplest):
+    with pytest.raises(gc.InvalidInput, match=r"seed = 1180591620717411303424: must be an integer of at most 64 bits"):
+        gc.find(simplest, seed=2**70)
+    with pytest.raises(gc.InvalidInput, match="steps = -"):
+        gc.simulate(simplest, steps=-2**64)
+
+
 def test_type_errors(simplest):
     with pytest.raises(TypeError, match="segments must be an integer"):
         gc.find(simplest, segments=2.5)
