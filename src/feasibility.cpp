@@ -47,12 +47,19 @@ bool ends_base_step(const HybridModel& model, int phase) {
 
 }  // namespace
 
+bool describes_bodies(const HybridModel& model, const Eigen::VectorXd& x, const Eigen::VectorXd& p) {
+  // In phase 0's own coordinates: the kneed walker's free knee has 6, its section 4.
+  Eigen::VectorXd z0(model.info().phase_dim(0));
+  model.enter(x.data(), p.data(), z0.data(), nullptr, nullptr);
+  BodyState body;
+  return model.body_state(0, z0.data(), p.data(), body);
+}
+
 Feasibility assess_feasibility(const HybridModel& model, const Eigen::VectorXd& x,
                                const Eigen::VectorXd& p, double period,
                                const IntegratorOptions& integrator) {
   Feasibility f;
-  BodyState body;
-  if (!model.body_state(0, x.data(), p.data(), body)) return f;
+  if (!describes_bodies(model, x, p)) return f;
   f.available = true;
   const double inf = std::numeric_limits<double>::infinity();
   f.min_normal_force = inf;

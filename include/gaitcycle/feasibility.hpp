@@ -47,6 +47,10 @@ struct Feasibility {
 /// sampled at T / 4000 are within ~1e-7 (relative) of the true ones.
 inline constexpr int kFeasibilitySamples = 4000;
 
+/// Whether the model describes its bodies (HybridModel::body_state), asked where phase 0
+/// starts from the section state x (HybridModel::enter: phase 0 may have its own size).
+bool describes_bodies(const HybridModel& model, const Eigen::VectorXd& x, const Eigen::VectorXd& p);
+
 /// The figures for the gait with fixed point x and period `period` (every base step of a
 /// RepeatedStepModel ends in a heel strike; the worst one is reported).
 Feasibility assess_feasibility(const HybridModel& model, const Eigen::VectorXd& x,

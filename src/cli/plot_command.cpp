@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/feasibility.hpp"
 #include "echo.hpp"
 #include "input_file.hpp"
 #include "schema.hpp"
@@ -144,8 +145,7 @@ void write_gait_pictures(const DrawnGait& gait, const std::string& dir) {
   draw("angles", "angles.png", [&](const PictureFiles& f) { return angles_picture(gait, k > 1 ? 2 * k : 3, f); });
   draw("phase", "phase.png", [&](const PictureFiles& f) { return phase_picture(gait, k, f); });
   draw("multipliers", "multipliers.png", [&](const PictureFiles& f) { return gait_multipliers_picture(gait, f); });
-  BodyState body;
-  if (gait.model->body_state(0, gait.x.data(), gait.params.data(), body))
+  if (describes_bodies(*gait.model, gait.x, gait.params))
     draw("walk", "walk.gif", [&](const PictureFiles& f) { return walk_picture(gait, std::clamp(k, 4, 16), f); });
 }
 
