@@ -66,9 +66,11 @@ inline constexpr schema::RealRule kReferenceWeight = above(0.0, "the pull's weig
 inline constexpr schema::IntRule kIpoptInteger =
     integers(-2147483648LL, 2147483647LL, "Ipopt's integer options are 32-bit");
 // A shooting solve takes milliseconds (README, Benchmarks), the slowest accepted one
-// measured 2.3 s (compass, a = 0.99); this bounds a pathological one (Ipopt's
-// max_cpu_time, process CPU seconds).
+// measured 2.3 s (compass, a = 0.99); this bounds a pathological one. Ipopt's max_cpu_time
+// option, enforced by gaitcycle as wall-clock seconds per Ipopt run (shooting_solver.cpp:
+// Ipopt 3.11 would count a kept application's from its first run).
 inline constexpr double kIpoptMaxCpuSeconds = 60.0;
+inline constexpr schema::RealRule kIpoptTimeLimit = above(0.0, "wall-clock seconds per Ipopt run");
 
 // --- search ---------------------------------------------------------------------------
 // 64 starts find every single-swing gait of the sweep reference; a start costs ~5-10 ms.

@@ -35,7 +35,8 @@ constexpr double kIpoptInfinity = 1e19;
 class ShootingTnlp : public Ipopt::TNLP {
  public:
   ShootingTnlp(const MultipleShootingProblem& problem, Eigen::VectorXd start)
-      : problem_(&problem), start_(std::move(start)), z_(start_) {}
+      : problem_(&problem), start_(std::move(start)), z_(start_),
+        started_(std::chrono::steady_clock::now()) {}
 
   /// The next solve's problem (of the same structure: see IpoptCache) and start point;
   /// the buffers of the last one are kept.
@@ -48,7 +49,15 @@ class ShootingTnlp : public Ipopt::TNLP {
     model_error_ = nullptr;
     violation_ = 0.0;
     iterations_ = 0;
+    started_ = std::chrono::steady_clock::now();
+    time_limit_reached_ = false;
   }
+
+  /// Wall-clock seconds this solve may take (Ipopt's max_cpu_time, enforced here: Ipopt
+  /// 3.11 counts it from the first solve of an application, so a kept one would stop
+  /// every solve once that long after its first).
+  void set_time_limit(double seconds) { time_limit_ = seconds; }
+  bool time_limit_reached() const { return time_limit_reached_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -144,7 +153,10 @@ class ShootingTnlp : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
-    return !model_error_;
+    if (model_error_) return false;
+    time_limit_reached_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() > time_limit_;
+    return !time_limit_reached_;
   }
 
   /// The exception a model threw during the solve, if any.
@@ -192,6 +204,9 @@ class ShootingTnlp : public Ipopt::TNLP {
   std::exception_ptr model_error_;
   double violation_ = 0.0;
   int iterations_ = 0;
+  std::chrono::steady_clock::time_point started_;
+  double time_limit_ = limits::kIpoptMaxCpuSeconds;
+  bool time_limit_reached_ = false;
 };
 
 const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
@@ -323,6 +338,22 @@ class QuietIpopt {
   Ipopt::SmartPtr<ErrorsJournal> errors_;  // also held by app_'s journalist
 };
 
+// A solve's wall-clock limit: the user's ipopt.max_cpu_time, else gaitcycle's default.
+double time_limit(const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+  double seconds = limits::kIpoptMaxCpuSeconds;
+  for (const auto& [name, value] : overrides) {
+    if (name != "max_cpu_time") continue;
+    if (const int* i = std::get_if<int>(&value))
+      seconds = *i;
+    else if (const double* d = std::get_if<double>(&value))
+      seconds = *d;
+    else
+      schema::reject("ipopt.max_cpu_time", value_text(value), "a number of seconds > 0");
+    schema::check("ipopt.max_cpu_time", seconds, limits::kIpoptTimeLimit);
+  }
+  return seconds;
+}
+
 // Applies gaitcycle's defaults, then the user's options, to `list`; throws InvalidInput
 // naming the first one Ipopt rejects (its reasons from `messages`' error journal).
 void configure(Ipopt::OptionsList& list, const QuietIpopt& messages,
@@ -335,15 +366,16 @@ void configure(Ipopt::OptionsList& list, const QuietIpopt& messages,
   set_option(list, "acceptable_tol", 1e-9);
   set_option(list, "acceptable_constr_viol_tol", 1e-9);
   set_option(list, "max_iter", 200);
-  // Bounded work: a solve takes milliseconds; this stops a pathological one.
-  set_option(list, "max_cpu_time", limits::kIpoptMaxCpuSeconds);
+  // Bounded work (max_cpu_time, default limits::kIpoptMaxCpuSeconds) is the TNLP's own
+  // per-solve wall clock: see ShootingTnlp::set_time_limit and time_limit().
   set_option(list, "print_level", 0);
   set_option(list, "sb", std::string("yes"));
   // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
   // less time (bench/bench_fixed_point, README).
   set_option(list, "hessian_approximation", std::string("exact"));
+  (void)time_limit(overrides);  // checked with the others
   for (const auto& [name, value] : overrides)
-    if (!set_option(list, name, value))
+    if (name != "max_cpu_time" && !set_option(list, name, value))
       schema::reject("ipopt." + echo_plain(name, kEchoLimit), value_text(value),
                      "an option and value Ipopt accepts (Ipopt: " + messages.errors() + ")");
 }
@@ -462,12 +494,14 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   entry->last_use = ++uses;
   ShootingTnlp& tnlp = *entry->tnlp;
   tnlp.reset(problem, z0);
+  tnlp.set_time_limit(time_limit(overrides));
   const Ipopt::ApplicationReturnStatus status = entry->solved
                                                     ? entry->app->ReOptimizeTNLP(entry->tnlp)
                                                     : entry->app->OptimizeTNLP(entry->tnlp);
   entry->solved = true;
   IpoptRun run;
-  run.status = ipopt_status_name(status);
+  // The TNLP's own time limit stops Ipopt as a user request: named as Ipopt's would be.
+  run.status = tnlp.time_limit_reached() ? "Maximum_CpuTime_Exceeded" : ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   run.z = tnlp.solution();
   run.violation = tnlp.violation();

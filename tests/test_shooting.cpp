@@ -4,6 +4,7 @@
 
 #include <dirent.h>
 
+#include <chrono>
 #include <optional>
 
 #include "gaitcycle/errors.hpp"
@@ -142,6 +143,37 @@ TEST(Shooting, KeptIpoptApplicationsGiveTheSameAnswers) {
     EXPECT_EQ(again.iterations, first.iterations) << repeat;
     EXPECT_EQ(again.constraint_violation, first.constraint_violation) << repeat;
   }
+}
+
+TEST(Shooting, TheTimeLimitIsEachSolvesOwn) {
+  // Ipopt 3.11 counts max_cpu_time from an application's first run; a kept application
+  // then stopped every solve once that long after it (found: 399 of 458 solves in 2 s
+  // with max_cpu_time 0.5). The limit is each solve's own: solves go on succeeding for
+  // well over the limit (a solve takes milliseconds, under the sanitizers tens of them).
+  const Eigen::VectorXd p = vec({0.009});
+  ShootingOptions options;
+  options.ipopt.push_back({"max_cpu_time", 1.0});
+  const auto start = std::chrono::steady_clock::now();
+  int solves = 0;
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2500)) {
+    const ShootingResult r =
+        solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, p, options, IntegratorOptions{});
+    ASSERT_TRUE(r.converged()) << "solve " << solves << ": " << r.message;
+    ++solves;
+  }
+  EXPECT_GE(solves, 2);
+  // And the limit does stop a solve: none can finish within a nanosecond.
+  ShootingOptions instant;
+  instant.ipopt.push_back({"max_cpu_time", 1e-9});
+  const ShootingResult r =
+      solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, p, instant, IntegratorOptions{});
+  EXPECT_FALSE(r.converged());
+  EXPECT_NE(r.message.find("Maximum_CpuTime_Exceeded"), std::string::npos) << r.message;
+  ShootingOptions negative;
+  negative.ipopt.push_back({"max_cpu_time", -1.0});
+  EXPECT_THROW(solve_gait_multiple_shooting(*builtin("simplest"), long_gait(), 3.9, p, negative,
+                                            IntegratorOptions{}),
+               InvalidInput);
 }
 
 TEST(Shooting, ShortGaitFromAGuessNearIt) {
