@@ -21,3 +21,7 @@ target_link_libraries(bench_basin PRIVATE gaitcycle gaitcycle_walkers benchmark:
 # Not a benchmark: the table behind IntegratorOptions::kToleranceScale (README, Integration).
 add_executable(calibrate_tolerance calibrate_tolerance.cpp)
 target_link_libraries(calibrate_tolerance PRIVATE Eigen3::Eigen Boost::boost)
+
+# Not a benchmark: a preloadable wrapper that times Debian's MUMPS per call (README).
+add_library(mumps_call_timer MODULE mumps_call_timer.cpp)
+target_link_libraries(mumps_call_timer PRIVATE ${CMAKE_DL_LIBS})

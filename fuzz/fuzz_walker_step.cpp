@@ -101,9 +101,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   // One step with its exact Jacobian, bounded: a fuzzed state may neither fall nor land.
+  // 2000 integrator steps reach every code path (events, saltation, the limits' statuses);
+  // at 20000 a stiff flat-feet state took 0.3 s in Release, over libFuzzer's 10 s timeout
+  // under the fuzz build's instrumentation (fuzz/regressions/walker_step/timeout-fd319a4b...).
   gaitcycle::IntegratorOptions options;
   options.max_phase_time = 5.0;
-  options.max_steps = 20000;
+  options.max_steps = 2000;
   try {
     const gaitcycle::StepResult step =
         gaitcycle::simulate_step(*model, x, p, options, gaitcycle::Sensitivity::kStateAndParameters);

@@ -22,7 +22,7 @@ std::string echo_text(const std::string& text);
 /// ending in "...").
 std::string echo_plain(const std::string& text, std::size_t limit);
 
-/// A file path or other name in a message: unquoted, control characters escaped; a path
+/// A file path, a field's dotted path or another name in a message: unquoted, control characters escaped; a path
 /// longer than 160 characters keeps its last 157 (the file's own name is the telling part).
 std::string echo_path(const std::string& path);
 

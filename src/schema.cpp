@@ -76,7 +76,7 @@ class DuplicateKeyCheck {
         Frame& top = frames_.back();
         top.key = parsed.get<std::string>();
         if (!top.keys.insert(top.key).second)
-          throw InvalidInput(path() + ": given twice (each field at most once: which value "
+          throw InvalidInput(echo_path(path()) + ": given twice (each field at most once: which value "
                              "was meant?)");
         break;
       }
@@ -151,7 +151,7 @@ std::string IntRule::accepted() const {
 }
 
 void reject(const std::string& field, const std::string& value, const std::string& accepted) {
-  throw InvalidInput(field + " = " + value + ": must be " + accepted);
+  throw InvalidInput(echo_path(field) + " = " + value + ": must be " + accepted);
 }
 
 double check(const std::string& field, double value, const RealRule& rule) {
@@ -188,7 +188,7 @@ void JsonObject::only(std::initializer_list<const char*> known) const {
       list += (list.empty() ? "" : ", ") + std::string(k);
     }
     if (!ok)
-      throw InvalidInput((path_.empty() ? "" : path_ + ".") + key_name(item.key()) +
+      throw InvalidInput(echo_path((path_.empty() ? "" : path_ + ".") + key_name(item.key())) +
                          ": not a known field (accepted: " + list + ")");
   }
 }

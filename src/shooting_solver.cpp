@@ -20,6 +20,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
+#include "gaitcycle/newton.hpp"
 #include "ipopt_clock.hpp"
 #include "limits.hpp"
 
@@ -373,6 +374,16 @@ void configure(Ipopt::OptionsList& list, const QuietIpopt& messages,
   // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
   // less time (bench/bench_fixed_point, README).
   set_option(list, "hessian_approximation", std::string("exact"));
+  // Ipopt gives MUMPS 1000% more workspace than its analysis estimates; for our small KKT
+  // systems that makes every factorisation a malloc and free large enough for glibc to hand
+  // it back to the kernel each time (brk, page faults): 283 us instead of 58 us per
+  // factorisation at N = 4 (bench_fixed_point, perf). 100% is ample (MUMPS's own default is
+  // 20%); should a factorisation need more, Ipopt doubles it and factorises again.
+  set_option(list, "mumps_mem_percent", 100);
+  // Refine a solve only when its residual asks for it (residual_ratio_max), not once
+  // always: one MUMPS solve per linear system instead of two (each call costs ~50 us of
+  // MUMPS bookkeeping on these sizes, the arithmetic under 1 us).
+  set_option(list, "min_refinement_steps", 0);
   (void)time_limit(overrides);  // checked with the others
   for (const auto& [name, value] : overrides)
     if (name != "max_cpu_time" && !set_option(list, name, value))
@@ -706,9 +717,17 @@ ShootingResult solve_square_or_referenced(const HybridModel& model, const Eigen:
                   format_number(result.constraint_violation) + selection);
 }
 
-// The solve from the guess, anchored to it unless the user pulls elsewhere: the objective
-// of the two-stage solve picks the closed orbit nearest the guess's state and period, and
-// the square problem then converges to that gait, not to a neighbouring one.
+// Two answers closer than this (max norm) are one gait: each solve converges to about
+// 1e-10, and a fixed point's conditioning (|(DP - I)^-1| up to ~1e3 over the sweep) leaves
+// two solves of one gait within 1e-7.
+constexpr double kSameGait = 1e-6;
+
+// The solve from the guess, anchored to it unless the user pulls elsewhere. First the
+// square problem alone (one Ipopt run): its answer stands when Newton on the step map from
+// the same guess reaches the same gait, two different iterations agreeing on where the
+// guess leads. Otherwise (Newton or the square solve fails, or they disagree) the two-stage
+// solve: the objective picks the closed orbit nearest the guess's state and period, and the
+// square problem then converges to that gait, not to a neighbouring one.
 ShootingResult solve_from_durations(const HybridModel& model, const Eigen::VectorXd& guess,
                                     const std::vector<double>& durations, const Eigen::VectorXd& p,
                                     const ShootingOptions& options,
@@ -717,11 +736,30 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
   const bool own_reference = options.reference.state || options.reference.period;
   if (!options.anchor_to_guess || own_reference)
     return solve_square_or_referenced(model, guess, durations, p, options, integrator, start);
+  std::string square_note;
+  const FixedPointResult newton = find_fixed_point_newton(model, guess, p, {}, integrator);
+  if (newton.converged()) {
+    ShootingResult square =
+        solve_square_or_referenced(model, guess, durations, p, options, integrator, start);
+    const double gap = square.converged() ? (square.x - newton.x).lpNorm<Eigen::Infinity>()
+                                          : std::numeric_limits<double>::infinity();
+    if (gap <= kSameGait) {
+      square.message += "; square solve (Newton from the guess reaches the same gait)";
+      return square;
+    }
+    square_note = square.converged()
+                      ? "; the square solve reached a gait " + format_number(gap) +
+                            " from Newton's, so the solve was anchored"
+                      : "; the square solve did not converge, so the solve was anchored";
+  }
   ShootingOptions anchored = options;
   anchored.reference.state = guess;
   anchored.reference.period = 0.0;
   for (double d : durations) *anchored.reference.period += d;
-  return solve_square_or_referenced(model, guess, durations, p, anchored, integrator, start);
+  ShootingResult result =
+      solve_square_or_referenced(model, guess, durations, p, anchored, integrator, start);
+  result.message += square_note;
+  return result;
 }
 
 void check_solve_inputs(const HybridModel& model, const Eigen::VectorXd& guess,

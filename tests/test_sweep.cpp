@@ -13,6 +13,7 @@
 //  - every single-swing reference gait lies inside the walker's search region.
 
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -132,6 +133,38 @@ TEST_P(SweepReference, SearchNewtonAndIpoptAgreeOnEveryGait) {
         << label << " T = " << g.period;
     EXPECT_LT(g.x[2], 0.0) << label << ": walking forward after the impact";
   }
+}
+
+// The guess is the question, from further off: guesses 1% off every single-swing reference
+// gait (angle and rates alike, on the section). Ipopt's anchoring (the square solve where
+// the guess's Newton step predicts the gait, else the two-stage solve) must keep the reach
+// measured when anchoring came in (170 of 173; the square solve alone reached 152), and
+// Newton its 172. The misses have a neighbouring gait within 6% in period.
+TEST(SweepReach, NewtonAndIpoptFromOnePercentOff) {
+  int gaits = 0, newton_reached = 0, ipopt_reached = 0, square_taken = 0;
+  for (const ReferenceSet& set : reference()) {
+    const auto model = builtin(set.model);
+    for (const ReferenceGait& ref : set.gaits) {
+      if (ref.legs_pass != 1) continue;
+      ++gaits;
+      Eigen::VectorXd guess = ref.x;
+      guess[0] *= 1.01;
+      guess[2] *= 0.99;
+      guess[3] += 0.01 * std::abs(ref.x[2]);
+      ASSERT_TRUE(model->complete_section_state(guess.data(), set.p.data())) << describe(set);
+      const FixedPointResult newton = find_fixed_point_newton(*model, guess, set.p, {}, {});
+      newton_reached += newton.converged() && (newton.x - ref.x).lpNorm<Eigen::Infinity>() < kSameGait;
+      const ShootingResult ipopt = solve_gait_multiple_shooting(*model, guess, set.p, {}, {});
+      ipopt_reached += ipopt.converged() && (ipopt.x - ref.x).lpNorm<Eigen::Infinity>() < kSameGait;
+      square_taken += ipopt.message.find("square solve (Newton") != std::string::npos;
+    }
+  }
+  EXPECT_EQ(gaits, 173);
+  EXPECT_GE(newton_reached, 172);
+  EXPECT_GE(ipopt_reached, 170);
+  std::cout << "from 1% off " << gaits << " gaits: Newton reached " << newton_reached
+            << ", Ipopt " << ipopt_reached << " (square solve accepted for " << square_taken
+            << ")\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, SweepReference,

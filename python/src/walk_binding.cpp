@@ -17,6 +17,7 @@
 #include "limits.hpp"
 #include "report.hpp"
 #include "schema.hpp"
+#include "trajectory_columns.hpp"
 
 namespace gaitcycle::python {
 namespace {
@@ -29,21 +30,9 @@ py::dict simulate_py(const PyProblem& pp, std::int64_t steps_asked,
   const Eigen::VectorXd x0 = initial_state(problem, state);
   const ModelInfo& info = problem.model->info();
 
-  // Columns (simulate_command.cpp's): every state name of every phase, the section's first;
-  // a phase without a coordinate leaves it NaN.
-  std::vector<std::string> columns;
-  auto column_of = [&](const std::string& name) {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it != columns.end()) return static_cast<int>(it - columns.begin());
-    columns.push_back(name);
-    return static_cast<int>(columns.size()) - 1;
-  };
-  for (const auto& name : info.state_names) column_of(name);
-  std::vector<std::vector<int>> phase_columns;
-  for (int k = 0; k < info.phase_count(); ++k) {
-    phase_columns.emplace_back();
-    for (const auto& name : info.phase_names_of_state(k)) phase_columns.back().push_back(column_of(name));
-  }
+  // simulate's columns (trajectory_columns.hpp), time, step and phase kept apart.
+  const cli::TrajectoryColumns table = cli::trajectory_columns(info);
+  const std::vector<std::string>& columns = table.names;
 
   std::vector<double> time, values;
   std::vector<int> step_of, phase_of;
@@ -54,7 +43,7 @@ py::dict simulate_py(const PyProblem& pp, std::int64_t steps_asked,
     phase_of.push_back(s.phase);
     values.resize(values.size() + width, std::numeric_limits<double>::quiet_NaN());
     double* row = values.data() + values.size() - width;
-    for (int i = 0; i < s.dim; ++i) row[phase_columns[s.phase][i]] = s.x[i];
+    for (int i = 0; i < s.dim; ++i) row[table.of_phase[s.phase][i]] = s.x[i];
   };
   WalkResult walk;
   Json json;

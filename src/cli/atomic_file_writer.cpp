@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "echo.hpp"
+#include "output_path.hpp"
 #include "gaitcycle/errors.hpp"
 
 namespace gaitcycle::cli {
@@ -41,17 +42,6 @@ void release_slot(int slot) {
   if (slot < 0) return;
   slot_armed[slot].store(false);
   slot_taken[slot].store(false);
-}
-
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string name_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 // The mode a plain fopen() would give (0666 less the umask): mkstemps makes 0600.

@@ -93,10 +93,11 @@ void print_summary(std::ostream& out, const nlohmann::ordered_json& s) {
     out << line;
   }
   std::snprintf(line, sizeof line,
-                "converged area fraction %.6g\n%ld points in %.3f s on %d threads: %.0f points/s "
+                "converged area fraction %.6g\n%ld points in %.3f s on %d thread%s: %.0f points/s "
                 "(%.0f per thread)\n",
                 s["converged_fraction"].get<double>(), computed, s["seconds"].get<double>(),
-                s["threads"].get<int>(), s["points_per_second"].get<double>(),
+                s["threads"].get<int>(), s["threads"].get<int>() == 1 ? "" : "s",
+                s["points_per_second"].get<double>(),
                 s["points_per_second_per_thread"].get<double>());
   out << line << "wrote " << s["out"].get<std::string>() << "\n";
 }

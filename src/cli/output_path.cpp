@@ -13,17 +13,6 @@
 namespace gaitcycle::cli {
 namespace {
 
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string name_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 [[noreturn]] void fail(const std::string& flag, const std::string& path, const std::string& why) {
   throw InvalidInput(flag + " = " + echo_text(path) + ": " + why);
 }

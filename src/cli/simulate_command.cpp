@@ -13,6 +13,7 @@
 #include "limits.hpp"
 #include "report.hpp"
 #include "stop_signal.hpp"
+#include "trajectory_columns.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -48,21 +49,9 @@ int run_simulate(const SimulateArgs& args) {
   const Eigen::VectorXd x0 = initial_state(problem, args.state);
   const ModelInfo& info = problem.model->info();
 
-  // Columns: every state name of every phase (the section's first); a phase without a
-  // coordinate (a locked knee's shank) leaves it empty (CSV) or null (JSON).
-  std::vector<std::string> columns = {"time", "step", "phase"};
-  auto column_of = [&](const std::string& name) {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it != columns.end()) return static_cast<int>(it - columns.begin());
-    columns.push_back(name);
-    return static_cast<int>(columns.size()) - 1;
-  };
-  for (const auto& name : info.state_names) column_of(name);
-  std::vector<std::vector<int>> phase_columns;
-  for (int k = 0; k < info.phase_count(); ++k) {
-    phase_columns.emplace_back();
-    for (const auto& name : info.phase_names_of_state(k)) phase_columns.back().push_back(column_of(name));
-  }
+  // A coordinate the phase lacks is empty (CSV) or null (JSON).
+  const TrajectoryColumns table = trajectory_columns(info, {"time", "step", "phase"});
+  const std::vector<std::string>& columns = table.names;
   const double missing = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::vector<double>> rows;
   const TrajectoryRecorder recorder = [&](const TrajectorySample& s) {
@@ -75,7 +64,7 @@ int run_simulate(const SimulateArgs& args) {
     row[0] = s.time;
     row[1] = s.step;
     row[2] = s.phase;
-    for (int i = 0; i < s.dim; ++i) row[phase_columns[s.phase][i]] = s.x[i];
+    for (int i = 0; i < s.dim; ++i) row[table.of_phase[s.phase][i]] = s.x[i];
     rows.push_back(std::move(row));
   };
   const WalkResult walk = simulate_walk(*problem.model, x0, problem.params, args.steps,
