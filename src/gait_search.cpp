@@ -17,6 +17,7 @@
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/newton.hpp"
 #include "limits.hpp"
+#include "shooting_anchored.hpp"
 #include "work_pool.hpp"
 
 namespace gaitcycle {
@@ -456,7 +457,7 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       failed.push_back(x0);
       continue;
     } else {
-      const ShootingResult r = solve_gait_multiple_shooting(model, x0, p, shooting, integrator);
+      const ShootingResult r = detail::solve_gait_anchored(model, x0, p, shooting, integrator);
       if (!r.converged()) {
         ++result.polish_failures;
         failed.push_back(x0);

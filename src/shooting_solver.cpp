@@ -20,9 +20,11 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/shooting.hpp"
+#include "gaitcycle/guess_check.hpp"
 #include "gaitcycle/newton.hpp"
 #include "ipopt_clock.hpp"
 #include "limits.hpp"
+#include "shooting_anchored.hpp"
 
 namespace gaitcycle {
 namespace {
@@ -36,8 +38,7 @@ constexpr double kIpoptInfinity = 1e19;
 class ShootingTnlp : public Ipopt::TNLP {
  public:
   ShootingTnlp(const MultipleShootingProblem& problem, Eigen::VectorXd start)
-      : problem_(&problem), start_(std::move(start)), z_(start_),
-        started_(std::chrono::steady_clock::now()) {}
+      : problem_(&problem), start_(std::move(start)), z_(start_) {}
 
   /// The next solve's problem (of the same structure: see IpoptCache) and start point;
   /// the buffers of the last one are kept.
@@ -50,15 +51,20 @@ class ShootingTnlp : public Ipopt::TNLP {
     model_error_ = nullptr;
     violation_ = 0.0;
     iterations_ = 0;
-    started_ = std::chrono::steady_clock::now();
     time_limit_reached_ = false;
+    iteration_limit_reached_ = false;
   }
 
-  /// Wall-clock seconds this solve may take (Ipopt's max_cpu_time, enforced here: Ipopt
-  /// 3.11 counts it from the first solve of an application, so a kept one would stop
-  /// every solve once that long after its first).
-  void set_time_limit(double seconds) { time_limit_ = seconds; }
+  /// When this run must stop: the solve's wall-clock deadline (Ipopt's max_cpu_time,
+  /// enforced here: Ipopt 3.11 counts it from the first solve of an application, so a
+  /// kept one would stop every solve once that long after its first), and an iteration
+  /// cap of gaitcycle's own below the user's max_iter.
+  void set_limits(std::chrono::steady_clock::time_point deadline, int max_iterations) {
+    deadline_ = deadline;
+    max_iterations_ = max_iterations;
+  }
   bool time_limit_reached() const { return time_limit_reached_; }
+  bool iteration_limit_reached() const { return iteration_limit_reached_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -151,13 +157,15 @@ class ShootingTnlp : public Ipopt::TNLP {
     iterations_ = ip_data ? ip_data->iter_count() : 0;
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iteration, Number, Number, Number,
+                             Number, Number, Number, Number, Number, Index,
+                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (model_error_) return false;
-    time_limit_reached_ =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() > time_limit_;
-    return !time_limit_reached_;
+    // Called before each iteration's convergence test: the cap stops only a run that has
+    // taken max_iterations_ iterations without converging.
+    iteration_limit_reached_ = iteration > max_iterations_;
+    time_limit_reached_ = std::chrono::steady_clock::now() > deadline_;
+    return !(time_limit_reached_ || iteration_limit_reached_);
   }
 
   /// The exception a model threw during the solve, if any.
@@ -205,9 +213,10 @@ class ShootingTnlp : public Ipopt::TNLP {
   std::exception_ptr model_error_;
   double violation_ = 0.0;
   int iterations_ = 0;
-  std::chrono::steady_clock::time_point started_;
-  double time_limit_ = limits::kIpoptMaxCpuSeconds;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  int max_iterations_ = std::numeric_limits<int>::max();
   bool time_limit_reached_ = false;
+  bool iteration_limit_reached_ = false;
 };
 
 const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
@@ -252,6 +261,13 @@ bool set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOp
 }
 
 // What one Ipopt solve returns.
+// What bounds one Ipopt run of a solve: the solve's wall-clock deadline (all its runs
+// together) and, for a run that is only worth its cost when quick, an iteration cap.
+struct RunLimits {
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  int max_iterations = std::numeric_limits<int>::max();
+};
+
 struct IpoptRun {
   std::string status;
   bool ok = false;
@@ -368,7 +384,7 @@ void configure(Ipopt::OptionsList& list, const QuietIpopt& messages,
   set_option(list, "acceptable_constr_viol_tol", 1e-9);
   set_option(list, "max_iter", 200);
   // Bounded work (max_cpu_time, default limits::kIpoptMaxCpuSeconds) is the TNLP's own
-  // per-solve wall clock: see ShootingTnlp::set_time_limit and time_limit().
+  // wall clock of each solve, all its runs together: see RunLimits and time_limit().
   set_option(list, "print_level", 0);
   set_option(list, "sb", std::string("yes"));
   // Objective-only exact Hessian (see eval_h): same iterations as L-BFGS here, 1.6-1.7x
@@ -464,7 +480,8 @@ QuietIpopt& ipopt_prototype(bool console) {
 }
 
 IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
-                   const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides) {
+                   const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides,
+                   const RunLimits& limits) {
   const std::lock_guard<std::mutex> lock(ipopt_mutex());  // the cache's applications too
   (void)detail::ipopt_clock_replaced();  // keeps ipopt_clock.cpp's clocks in a static link
   QuietIpopt& prototype = ipopt_prototype(console_level(overrides) > 0);
@@ -505,14 +522,16 @@ IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd
   entry->last_use = ++uses;
   ShootingTnlp& tnlp = *entry->tnlp;
   tnlp.reset(problem, z0);
-  tnlp.set_time_limit(time_limit(overrides));
+  tnlp.set_limits(limits.deadline, limits.max_iterations);
   const Ipopt::ApplicationReturnStatus status = entry->solved
                                                     ? entry->app->ReOptimizeTNLP(entry->tnlp)
                                                     : entry->app->OptimizeTNLP(entry->tnlp);
   entry->solved = true;
   IpoptRun run;
   // The TNLP's own time limit stops Ipopt as a user request: named as Ipopt's would be.
-  run.status = tnlp.time_limit_reached() ? "Maximum_CpuTime_Exceeded" : ipopt_status_name(status);
+  run.status = tnlp.time_limit_reached()        ? "Maximum_CpuTime_Exceeded"
+               : tnlp.iteration_limit_reached() ? "Maximum_Iterations_Exceeded"
+                                                : ipopt_status_name(status);
   run.ok = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   run.z = tnlp.solution();
   run.violation = tnlp.violation();
@@ -638,7 +657,8 @@ ShootingResult solve_square_or_referenced(const HybridModel& model, const Eigen:
                                           std::vector<double> durations, const Eigen::VectorXd& p,
                                           const ShootingOptions& options,
                                           const IntegratorOptions& integrator,
-                                          std::chrono::steady_clock::time_point start) {
+                                          std::chrono::steady_clock::time_point start,
+                                          const RunLimits& limits) {
   const int K = model.info().phase_count();
   const double max_duration =
       options.max_phase_duration > 0 ? options.max_phase_duration : integrator.max_phase_time;
@@ -668,7 +688,7 @@ ShootingResult solve_square_or_referenced(const HybridModel& model, const Eigen:
     const MultipleShootingProblem free_durations(model, p, options.segments, integrator,
                                                  options.min_phase_duration, max_duration,
                                                  options.reference, /*guards=*/false);
-    const IpoptRun stage = run_ipopt(free_durations, z0, options.ipopt);
+    const IpoptRun stage = run_ipopt(free_durations, z0, options.ipopt, limits);
     if (stage.succeeded()) {
       start_point = stage.z;
       selection = "; reference stage: " + stage.status + " in " + std::to_string(stage.iterations) +
@@ -677,7 +697,7 @@ ShootingResult solve_square_or_referenced(const HybridModel& model, const Eigen:
       selection = "; reference stage failed (" + stage.status + "), started from the guess";
     }
   }
-  const IpoptRun run = run_ipopt(problem, start_point, options.ipopt);
+  const IpoptRun run = run_ipopt(problem, start_point, options.ipopt, limits);
   result.ipopt_status = run.status;
   result.iterations = run.iterations;
   result.constraint_violation = run.violation;
@@ -722,44 +742,125 @@ ShootingResult solve_square_or_referenced(const HybridModel& model, const Eigen:
 // two solves of one gait within 1e-7.
 constexpr double kSameGait = 1e-6;
 
-// The solve from the guess, anchored to it unless the user pulls elsewhere. First the
-// square problem alone (one Ipopt run): its answer stands when Newton on the step map from
-// the same guess reaches the same gait, two different iterations agreeing on where the
-// guess leads. Otherwise (Newton or the square solve fails, or they disagree) the two-stage
-// solve: the objective picks the closed orbit nearest the guess's state and period, and the
-// square problem then converges to that gait, not to a neighbouring one.
-ShootingResult solve_from_durations(const HybridModel& model, const Eigen::VectorXd& guess,
-                                    const std::vector<double>& durations, const Eigen::VectorXd& p,
-                                    const ShootingOptions& options,
-                                    const IntegratorOptions& integrator,
-                                    std::chrono::steady_clock::time_point start) {
-  const bool own_reference = options.reference.state || options.reference.period;
-  if (!options.anchor_to_guess || own_reference)
-    return solve_square_or_referenced(model, guess, durations, p, options, integrator, start);
-  std::string square_note;
-  const FixedPointResult newton = find_fixed_point_newton(model, guess, p, {}, integrator);
-  if (newton.converged()) {
-    ShootingResult square =
-        solve_square_or_referenced(model, guess, durations, p, options, integrator, start);
-    const double gap = square.converged() ? (square.x - newton.x).lpNorm<Eigen::Infinity>()
-                                          : std::numeric_limits<double>::infinity();
-    if (gap <= kSameGait) {
-      square.message += "; square solve (Newton from the guess reaches the same gait)";
-      return square;
-    }
-    square_note = square.converged()
-                      ? "; the square solve reached a gait " + format_number(gap) +
-                            " from Newton's, so the solve was anchored"
-                      : "; the square solve did not converge, so the solve was anchored";
+// The square solve tried first is worth its cost only when quick: every one the sweep
+// accepted from 1% off took at most 6 iterations (a cap of 6 still accepts all 151). Past
+// this cap the anchored solve takes over (one kneed guess had it wander for 200
+// iterations and 60 s, where the anchored solve then converged).
+constexpr int kSquareFirstIterations = 10;
+
+// How well an answer fits the question: its period within kPeriodTolerance of the period
+// asked for (when one was) comes first, then its distance from the guess (max norm).
+struct Fit {
+  bool period_differs = false;
+  double distance = 0.0;
+  bool operator<(const Fit& o) const {
+    return period_differs != o.period_differs ? !period_differs : distance < o.distance - kSameGait;
   }
+};
+
+Fit fit_of(const Eigen::VectorXd& x, double period, const Eigen::VectorXd& guess,
+           std::optional<double> period_asked) {
+  Fit f;
+  f.period_differs = period_asked && std::abs(period - *period_asked) > kPeriodTolerance * *period_asked;
+  f.distance = (x - guess).lpNorm<Eigen::Infinity>();
+  return f;
+}
+
+std::string fit_text(const Fit& f) {
+  return format_number(f.distance) + " from the guess" +
+         (f.period_differs ? ", period off the one asked for" : "");
+}
+
+// The two-stage solve with the reference at the guess's own state and period.
+ShootingResult solve_anchored(const HybridModel& model, const Eigen::VectorXd& guess,
+                              const std::vector<double>& durations, const Eigen::VectorXd& p,
+                              const ShootingOptions& options, const IntegratorOptions& integrator,
+                              std::chrono::steady_clock::time_point start, const RunLimits& limits) {
   ShootingOptions anchored = options;
   anchored.reference.state = guess;
   anchored.reference.period = 0.0;
   for (double d : durations) *anchored.reference.period += d;
-  ShootingResult result =
-      solve_square_or_referenced(model, guess, durations, p, anchored, integrator, start);
-  result.message += square_note;
-  return result;
+  return solve_square_or_referenced(model, guess, durations, p, anchored, integrator, start, limits);
+}
+
+RunLimits limits_of(const ShootingOptions& options, std::chrono::steady_clock::time_point start) {
+  RunLimits limits;
+  limits.deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(time_limit(options.ipopt)));
+  return limits;
+}
+
+// The solve from the guess, anchored to it unless the user pulls elsewhere.
+//  1. Newton on the step map from the guess, and the square problem alone (one Ipopt run,
+//     at most kSquareFirstIterations): when both reach the same gait, that is the answer.
+//  2. Otherwise the two-stage solve: the objective picks the closed orbit nearest the
+//     guess's state and period, and the square problem converges to that gait.
+//  3. Of the gaits found (the square solve's, the two-stage's, Newton's), the one that fits
+//     the guess best answers it; Newton's is then solved again by the square problem from
+//     it, so that the answer is Ipopt's own NLP solution. Newton's gait only ever replaces
+//     a worse-fitting gait of Ipopt's, never an Ipopt failure.
+ShootingResult solve_from_durations(const HybridModel& model, const Eigen::VectorXd& guess,
+                                    const std::vector<double>& durations, const Eigen::VectorXd& p,
+                                    const ShootingOptions& options,
+                                    const IntegratorOptions& integrator,
+                                    std::chrono::steady_clock::time_point start,
+                                    std::optional<double> period_asked) {
+  const RunLimits limits = limits_of(options, start);
+  const bool own_reference = options.reference.state || options.reference.period;
+  if (!options.anchor_to_guess || own_reference)
+    return solve_square_or_referenced(model, guess, durations, p, options, integrator, start, limits);
+
+  const FixedPointResult newton = find_fixed_point_newton(model, guess, p, {}, integrator);
+  RunLimits capped = limits;
+  capped.max_iterations = kSquareFirstIterations;
+  ShootingResult square =
+      solve_square_or_referenced(model, guess, durations, p, options, integrator, start, capped);
+  if (newton.converged() && square.converged() &&
+      (square.x - newton.x).lpNorm<Eigen::Infinity>() <= kSameGait) {
+    square.message += "; route: the square solve (Newton from the guess reaches the same gait)";
+    return square;
+  }
+
+  ShootingResult anchored = solve_anchored(model, guess, durations, p, options, integrator, start, limits);
+  auto outcome = [&](const char* name, const ShootingResult& r) {
+    return std::string(name) + (r.converged() ? " " + fit_text(fit_of(r.x, r.period, guess, period_asked))
+                                              : " " + std::string(to_string(r.status)) +
+                                                    (r.ipopt_status.empty() ? "" : " (" + r.ipopt_status + ")"));
+  };
+  std::string route =
+      "; route: " + outcome("square solve", square) + ", Newton " +
+      (newton.converged() ? fit_text(fit_of(newton.x, newton.period, guess, period_asked))
+                          : std::string(to_string(newton.status))) +
+      ", " + outcome("anchored solve", anchored) + "; answer: ";
+  // The best fit among the Ipopt answers; the two-stage one on a tie (it was built for this).
+  ShootingResult* best = anchored.converged() ? &anchored : nullptr;
+  if (square.converged() &&
+      (!best || fit_of(square.x, square.period, guess, period_asked) <
+                    fit_of(best->x, best->period, guess, period_asked)))
+    best = &square;
+  // Newton's gait replaces a gait Ipopt found that fits worse; it never stands in for an
+  // Ipopt that found none (that stays a failure: the user asked Ipopt).
+  if (newton.converged() && best &&
+      fit_of(newton.x, newton.period, guess, period_asked) <
+          fit_of(best->x, best->period, guess, period_asked)) {
+    std::vector<double> newton_durations{newton.period};
+    if (model.info().phase_count() > 1) {
+      const StepResult step = simulate_step(model, newton.x, p, integrator);
+      if (step.completed()) newton_durations = step.phase_durations;
+    }
+    ShootingResult polished = solve_square_or_referenced(model, newton.x, newton_durations, p,
+                                                         options, integrator, start, limits);
+    if (polished.converged() && (polished.x - newton.x).lpNorm<Eigen::Infinity>() <= kSameGait) {
+      polished.message += route + "Newton's gait (the best fit), solved again by the square problem from it";
+      return polished;
+    }
+  }
+  route += best == &square ? "the square solve's (the best fit)"
+           : best          ? "the anchored solve's"
+                           : "none";
+  ShootingResult& answer = best ? *best : anchored;
+  answer.message += route;
+  return answer;
 }
 
 void check_solve_inputs(const HybridModel& model, const Eigen::VectorXd& guess,
@@ -794,12 +895,20 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
       for (int k = 0; k < K; ++k)
         durations[k] = probe.phase_durations[k] * period_guess / probe.period;
   }
-  return solve_from_durations(model, guess, std::move(durations), p, options, integrator, start);
+  return solve_from_durations(model, guess, std::move(durations), p, options, integrator, start,
+                              period_guess);
 }
 
-ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eigen::VectorXd& guess,
-                                            const Eigen::VectorXd& p, const ShootingOptions& options,
-                                            const IntegratorOptions& integrator) {
+namespace {
+
+// The solve without a period guess: the guess's own step gives the phase durations (a
+// guess that falls has none, and that is the result). `routes`: the public solve's
+// (solve_from_durations) or, for the search, the anchored solve alone.
+enum class Routes { kAll, kAnchoredOnly };
+
+ShootingResult solve_from_guess_step(const HybridModel& model, const Eigen::VectorXd& guess,
+                                     const Eigen::VectorXd& p, const ShootingOptions& options,
+                                     const IntegratorOptions& integrator, Routes routes) {
   check_solve_inputs(model, guess, p, options, integrator);
   const auto start = std::chrono::steady_clock::now();
   const StepResult probe = simulate_step(model, guess, p, integrator);
@@ -812,7 +921,29 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
-  return solve_from_durations(model, guess, probe.phase_durations, p, options, integrator, start);
+  const bool own_reference = options.reference.state || options.reference.period;
+  if (routes == Routes::kAll || !options.anchor_to_guess || own_reference)
+    return solve_from_durations(model, guess, probe.phase_durations, p, options, integrator, start,
+                                std::nullopt);
+  return solve_anchored(model, guess, probe.phase_durations, p, options, integrator, start,
+                        limits_of(options, start));
 }
 
+}  // namespace
+
+ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eigen::VectorXd& guess,
+                                            const Eigen::VectorXd& p, const ShootingOptions& options,
+                                            const IntegratorOptions& integrator) {
+  return solve_from_guess_step(model, guess, p, options, integrator, Routes::kAll);
+}
+
+namespace detail {
+
+ShootingResult solve_gait_anchored(const HybridModel& model, const Eigen::VectorXd& guess,
+                                   const Eigen::VectorXd& p, const ShootingOptions& options,
+                                   const IntegratorOptions& integrator) {
+  return solve_from_guess_step(model, guess, p, options, integrator, Routes::kAnchoredOnly);
+}
+
+}  // namespace detail
 }  // namespace gaitcycle

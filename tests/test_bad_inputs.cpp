@@ -203,6 +203,9 @@ const std::vector<BadInput>& cases() {
     t.push_back(flag_case("UnknownParamFlag", "continue {p} --param beta --from 0 --to 1", 2,
                           "--param = \"beta\": must be one of gamma"));
     t.push_back(flag_case("NegativeSegments", "find {p} --segments -1", 2, "--segments = -1: must be an integer in [1, 1000]"));
+    // CLI11 would take the next argument as the value of an empty `--flag=`.
+    t.push_back(flag_case("EmptyValueAfterEquals", "find {p} --segments= --json", 2, "--segments = \"\": must be a value after '='"));
+    t.push_back(flag_case("EmptyStateAfterEquals", "find {p} --state= --solver newton", 2, "--state = \"\": must be a value after '='"));
     t.push_back(flag_case("SeedBeyond32Bits", "find {p} --all --seed 4294967296", 2,
                           "--seed = 4294967296: must be an integer in [0, 4294967295]"));
     t.push_back(flag_case("EmptyState", "find {p} --state ''", 2, "--state = \"\": must be 4 comma-separated finite numbers"));

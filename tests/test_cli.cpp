@@ -43,6 +43,10 @@ TEST(Cli, FindSimplestJson) {
   EXPECT_EQ(j["solver"]["ipopt_status"], "Solve_Succeeded");
   EXPECT_EQ(j["solver"]["segments"], 4);
   EXPECT_GT(j["period"].get<double>(), 3.8);
+  // Which route answered is part of the result, not only of a failure's message.
+  EXPECT_NE(j["solver"]["message"].get<std::string>().find("route: the square solve (Newton"),
+            std::string::npos)
+      << j["solver"]["message"];
 }
 
 TEST(Cli, NewtonAndIpoptAgree) {

@@ -267,6 +267,30 @@ TEST(Shooting, ReferenceObjectiveAndGradient) {
 
 // From a guess midway between the two gaits, the reference decides which one is found
 // (reference stage without guards, then the square problem).
+TEST(Shooting, TheGaitThatFitsTheGuessBestAnswersIt) {
+  // Found by an adversarial sweep: a guess 1% off the short gait (T = 3.0885) of the
+  // simplest walker at this slope, 4.1e-3 from it (max norm) and 1.8e-2 from the long gait
+  // (T = 3.8932). The square problem alone, and the anchored solve too, converge to the
+  // long gait; Newton from the guess reaches the short one, which fits the guess better,
+  // so the answer is the short gait, solved again by the square problem from Newton's.
+  const Eigen::VectorXd p = vec({0.011067317415328546});
+  const Eigen::VectorXd guess =
+      vec({0.20946157366044388, 0.4106276394531474, -0.2146573080150365, -0.018201467914207254});
+  ShootingOptions square_only;
+  square_only.anchor_to_guess = false;
+  const auto square = solve_gait_multiple_shooting(*builtin("simplest"), guess, p, square_only, {});
+  ASSERT_TRUE(square.converged()) << square.message;
+  EXPECT_NEAR(square.period, 3.8932, 1e-3);
+  const auto r = solve_gait_multiple_shooting(*builtin("simplest"), guess, p, {}, {});
+  ASSERT_TRUE(r.converged()) << r.message;
+  EXPECT_NEAR(r.period, 3.0885, 1e-3);
+  EXPECT_LT((r.x - guess).lpNorm<Eigen::Infinity>(), 5e-3);
+  EXPECT_NE(r.message.find("Newton's gait (the best fit)"), std::string::npos) << r.message;
+  const auto newton = find_fixed_point_newton(*builtin("simplest"), guess, p, {}, {});
+  ASSERT_TRUE(newton.converged());
+  EXPECT_LT((r.x - newton.x).lpNorm<Eigen::Infinity>(), 1e-7);  // two solves of one gait
+}
+
 TEST(Shooting, ReferenceSelectsTheGait) {
   const Eigen::VectorXd midway = vec({0.197, 0.394, -0.2016, -0.0155});
   const Eigen::VectorXd short_state = vec({0.1939, 0.3879, -0.2039, -0.0152});

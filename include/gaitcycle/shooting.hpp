@@ -138,18 +138,22 @@ struct ShootingOptions {
   /// (max |P(x) - x| and |T_event - sum tau|).
   double verify_tolerance = 1e-8;
   ShootingReference reference;      ///< optional pull toward a state and/or period
-  /// The guess is the question. The square solve's answer is taken when Newton on the step
-  /// map from the same guess reaches the same gait; otherwise the solve is anchored: the
-  /// reference pull toward the guess's state and period (the two-stage solve: the closed
-  /// orbit nearest the guess, then the square problem from it). Measured over the sweep
-  /// reference (173 single-swing gaits, guesses 1% off, SweepReach.*): the square solve
-  /// alone reached 152, mostly landing on the neighbouring gait; always anchored, 170; this
-  /// rule, 171 (the square solve's answer taken for 151). Not used when `reference` is set
-  /// (the user's own pull); false: the square solve alone.
+  /// The guess is the question. First Newton on the step map and the square problem alone
+  /// (at most 10 Ipopt iterations) from the guess: when they reach the same gait, that is
+  /// the answer. Otherwise the solve is anchored: the reference pull toward the guess's
+  /// state and period (the two-stage solve: the closed orbit nearest the guess, then the
+  /// square problem from it); and of the gaits found the one that fits the guess best
+  /// answers (period within 5% of the one asked for, then distance; Newton's gait solved
+  /// again by the square problem, and only in place of a worse gait Ipopt found). The
+  /// message names the route. Measured over the sweep reference (173 single-swing gaits,
+  /// guesses 1% off, SweepReach.*): the square solve alone reached 152, mostly landing on
+  /// the neighbouring gait; always anchored, 170; these routes, 173 (the first answering
+  /// for 151). Not used when `reference` is set (the user's own pull); false: the square
+  /// solve alone.
   bool anchor_to_guess = true;
   /// Ipopt options applied after gaitcycle's defaults (tol and constr_viol_tol 1e-12,
   /// acceptable_tol and acceptable_constr_viol_tol 1e-9, max_iter 200, max_cpu_time 60
-  /// (a solve takes milliseconds: this bounds a pathological one), print_level 0,
+  /// (wall clock, the solve's Ipopt runs together; a solve takes milliseconds: this bounds a pathological one), print_level 0,
   /// mumps_mem_percent 100, min_refinement_steps 0 (see README, Benchmarks),
   /// hessian_approximation exact, where "exact" is the objective's Hessian without the
   /// constraints' curvature sum(lambda_i H_i), which vanishes at a feasible point of the

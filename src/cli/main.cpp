@@ -210,6 +210,18 @@ int main(int argc, char** argv) {
   auto* models_cmd = app.add_subcommand("models", "list the walker models and their parameters");
   models_cmd->add_flag("--json", models_json, "print JSON");
 
+  // `--segments=` with nothing after '=' would make CLI11 take the next argument as the
+  // value ("--segments = "--json"" naming the wrong thing): refused as itself.
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() > 3 && arg.rfind("--", 0) == 0 && arg.find('=') == arg.size() - 1) {
+      const std::string flag = gaitcycle::echo_plain(arg.substr(0, arg.size() - 1), gaitcycle::kEchoLimit);
+      std::cerr << "gaitcycle: error: " << flag << " = \"\": must be a value after '=' (e.g. " << flag
+                << "=VALUE, or " << flag << " VALUE)\n";
+      return kExitInvalidInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -115,6 +115,7 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
   const ModelInfo& info = problem.model->info();
   nlohmann::ordered_json solver = {{"name", fp.solver},
                                    {"status", fp.status},
+                                   {"message", fp.message},
                                    {"iterations", fp.iterations},
                                    {"seconds", fp.seconds}};
   solver.update(fp.solver_details);
