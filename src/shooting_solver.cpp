@@ -482,6 +482,12 @@ QuietIpopt& ipopt_prototype(bool console) {
 IpoptRun run_ipopt(const MultipleShootingProblem& problem, const Eigen::VectorXd& z0,
                    const std::vector<std::pair<std::string, IpoptOptionValue>>& overrides,
                    const RunLimits& limits) {
+  if (std::chrono::steady_clock::now() >= limits.deadline) {  // an earlier run used it up
+    IpoptRun late;
+    late.status = "Maximum_CpuTime_Exceeded";
+    late.z = z0;
+    return late;
+  }
   const std::lock_guard<std::mutex> lock(ipopt_mutex());  // the cache's applications too
   (void)detail::ipopt_clock_replaced();  // keeps ipopt_clock.cpp's clocks in a static link
   QuietIpopt& prototype = ipopt_prototype(console_level(overrides) > 0);
@@ -750,18 +756,23 @@ constexpr int kSquareFirstIterations = 10;
 
 // How well an answer fits the question: its period within kPeriodTolerance of the period
 // asked for (when one was) comes first, then its distance from the guess (max norm).
+// Of two answers whose periods both miss the one asked for, the nearer period fits better.
 struct Fit {
   bool period_differs = false;
+  double period_gap = 0.0;  // |T - T_asked| / T_asked (0 when no period was asked for)
   double distance = 0.0;
   bool operator<(const Fit& o) const {
-    return period_differs != o.period_differs ? !period_differs : distance < o.distance - kSameGait;
+    if (period_differs != o.period_differs) return !period_differs;
+    if (period_differs) return period_gap < o.period_gap;
+    return distance < o.distance - kSameGait;
   }
 };
 
 Fit fit_of(const Eigen::VectorXd& x, double period, const Eigen::VectorXd& guess,
            std::optional<double> period_asked) {
   Fit f;
-  f.period_differs = period_asked && std::abs(period - *period_asked) > kPeriodTolerance * *period_asked;
+  if (period_asked) f.period_gap = std::abs(period - *period_asked) / *period_asked;
+  f.period_differs = f.period_gap > kPeriodTolerance;
   f.distance = (x - guess).lpNorm<Eigen::Infinity>();
   return f;
 }
@@ -815,10 +826,19 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
   capped.max_iterations = kSquareFirstIterations;
   ShootingResult square =
       solve_square_or_referenced(model, guess, durations, p, options, integrator, start, capped);
+  // Agreement is enough unless the gait is one `find` would call far from the guess (more
+  // than kFarFactor Newton steps of the guess's own defect) or off the period asked for:
+  // then the anchored solve may still find a nearer one.
+  std::string agreed;
   if (newton.converged() && square.converged() &&
       (square.x - newton.x).lpNorm<Eigen::Infinity>() <= kSameGait) {
-    square.message += "; route: the square solve (Newton from the guess reaches the same gait)";
-    return square;
+    const GuessComparison c =
+        compare_with_guess(model, guess, square.x, square.period, p, period_asked, integrator);
+    if (!c.far && !c.period_differs) {
+      square.message += "; route: the square solve (Newton from the guess reaches the same gait)";
+      return square;
+    }
+    agreed = " (the square solve and Newton agree on a gait the guess does not predict)";
   }
 
   ShootingResult anchored = solve_anchored(model, guess, durations, p, options, integrator, start, limits);
@@ -831,7 +851,7 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
       "; route: " + outcome("square solve", square) + ", Newton " +
       (newton.converged() ? fit_text(fit_of(newton.x, newton.period, guess, period_asked))
                           : std::string(to_string(newton.status))) +
-      ", " + outcome("anchored solve", anchored) + "; answer: ";
+      ", " + outcome("anchored solve", anchored) + agreed + "; answer: ";
   // The best fit among the Ipopt answers; the two-stage one on a tie (it was built for this).
   ShootingResult* best = anchored.converged() ? &anchored : nullptr;
   if (square.converged() &&
@@ -857,7 +877,10 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
   }
   route += best == &square ? "the square solve's (the best fit)"
            : best          ? "the anchored solve's"
-                           : "none";
+           : newton.converged()
+               ? "none (Ipopt reached no gait; Newton's, above, is not Ipopt's answer: solve "
+                 "with Newton for it)"
+               : "none";
   ShootingResult& answer = best ? *best : anchored;
   answer.message += route;
   return answer;

@@ -139,8 +139,8 @@ struct ShootingOptions {
   double verify_tolerance = 1e-8;
   ShootingReference reference;      ///< optional pull toward a state and/or period
   /// The guess is the question. First Newton on the step map and the square problem alone
-  /// (at most 10 Ipopt iterations) from the guess: when they reach the same gait, that is
-  /// the answer. Otherwise the solve is anchored: the reference pull toward the guess's
+  /// (at most 10 Ipopt iterations) from the guess: when they reach the same gait, not far
+  /// from the guess (compare_with_guess) nor off the period asked for, that is the answer. Otherwise the solve is anchored: the reference pull toward the guess's
   /// state and period (the two-stage solve: the closed orbit nearest the guess, then the
   /// square problem from it); and of the gaits found the one that fits the guess best
   /// answers (period within 5% of the one asked for, then distance; Newton's gait solved
