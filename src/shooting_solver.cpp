@@ -260,7 +260,6 @@ bool set_option(Ipopt::OptionsList& list, const std::string& name, const IpoptOp
   return list.SetStringValue(name, std::get<std::string>(value));
 }
 
-// What one Ipopt solve returns.
 // What bounds one Ipopt run of a solve: the solve's wall-clock deadline (all its runs
 // together) and, for a run that is only worth its cost when quick, an iteration cap.
 struct RunLimits {
@@ -268,6 +267,7 @@ struct RunLimits {
   int max_iterations = std::numeric_limits<int>::max();
 };
 
+// What one Ipopt run returns.
 struct IpoptRun {
   std::string status;
   bool ok = false;
@@ -801,6 +801,11 @@ RunLimits limits_of(const ShootingOptions& options, std::chrono::steady_clock::t
   return limits;
 }
 
+// Which routes a solve from the guess may take: all of them (the public solve), or, for
+// the search's polish after Newton has failed from its candidate, the anchored solve alone
+// (the first route would only repeat that failure and spend a square solve).
+enum class Routes { kAll, kAnchoredOnly };
+
 // The solve from the guess, anchored to it unless the user pulls elsewhere.
 //  1. Newton on the step map from the guess, and the square problem alone (one Ipopt run,
 //     at most kSquareFirstIterations): when both reach the same gait, that is the answer.
@@ -815,11 +820,13 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
                                     const ShootingOptions& options,
                                     const IntegratorOptions& integrator,
                                     std::chrono::steady_clock::time_point start,
-                                    std::optional<double> period_asked) {
+                                    std::optional<double> period_asked, Routes routes) {
   const RunLimits limits = limits_of(options, start);
   const bool own_reference = options.reference.state || options.reference.period;
   if (!options.anchor_to_guess || own_reference)
     return solve_square_or_referenced(model, guess, durations, p, options, integrator, start, limits);
+  if (routes == Routes::kAnchoredOnly)
+    return solve_anchored(model, guess, durations, p, options, integrator, start, limits);
 
   const FixedPointResult newton = find_fixed_point_newton(model, guess, p, {}, integrator);
   RunLimits capped = limits;
@@ -842,27 +849,31 @@ ShootingResult solve_from_durations(const HybridModel& model, const Eigen::Vecto
   }
 
   ShootingResult anchored = solve_anchored(model, guess, durations, p, options, integrator, start, limits);
-  auto outcome = [&](const char* name, const ShootingResult& r) {
-    return std::string(name) + (r.converged() ? " " + fit_text(fit_of(r.x, r.period, guess, period_asked))
-                                              : " " + std::string(to_string(r.status)) +
-                                                    (r.ipopt_status.empty() ? "" : " (" + r.ipopt_status + ")"));
+  // Each gait found, once: how well it fits the guess.
+  auto fit_if = [&](bool converged, const Eigen::VectorXd& x, double period) {
+    return converged ? std::optional<Fit>(fit_of(x, period, guess, period_asked)) : std::nullopt;
   };
-  std::string route =
-      "; route: " + outcome("square solve", square) + ", Newton " +
-      (newton.converged() ? fit_text(fit_of(newton.x, newton.period, guess, period_asked))
-                          : std::string(to_string(newton.status))) +
-      ", " + outcome("anchored solve", anchored) + agreed + "; answer: ";
+  const std::optional<Fit> square_fit = fit_if(square.converged(), square.x, square.period);
+  const std::optional<Fit> anchored_fit = fit_if(anchored.converged(), anchored.x, anchored.period);
+  const std::optional<Fit> newton_fit = fit_if(newton.converged(), newton.x, newton.period);
+  auto outcome = [](const char* name, const ShootingResult& r, const std::optional<Fit>& fit) {
+    return std::string(name) + " " +
+           (fit ? fit_text(*fit)
+                : to_string(r.status) + (r.ipopt_status.empty() ? "" : " (" + r.ipopt_status + ")"));
+  };
+  std::string route = "; route: " + outcome("square solve", square, square_fit) + ", Newton " +
+                      (newton_fit ? fit_text(*newton_fit) : std::string(to_string(newton.status))) +
+                      ", " + outcome("anchored solve", anchored, anchored_fit) + agreed + "; answer: ";
   // The best fit among the Ipopt answers; the two-stage one on a tie (it was built for this).
-  ShootingResult* best = anchored.converged() ? &anchored : nullptr;
-  if (square.converged() &&
-      (!best || fit_of(square.x, square.period, guess, period_asked) <
-                    fit_of(best->x, best->period, guess, period_asked)))
+  ShootingResult* best = anchored_fit ? &anchored : nullptr;
+  std::optional<Fit> best_fit = anchored_fit;
+  if (square_fit && (!best_fit || *square_fit < *best_fit)) {
     best = &square;
+    best_fit = square_fit;
+  }
   // Newton's gait replaces a gait Ipopt found that fits worse; it never stands in for an
   // Ipopt that found none (that stays a failure: the user asked Ipopt).
-  if (newton.converged() && best &&
-      fit_of(newton.x, newton.period, guess, period_asked) <
-          fit_of(best->x, best->period, guess, period_asked)) {
+  if (newton_fit && best_fit && *newton_fit < *best_fit) {
     std::vector<double> newton_durations{newton.period};
     if (model.info().phase_count() > 1) {
       const StepResult step = simulate_step(model, newton.x, p, integrator);
@@ -919,15 +930,13 @@ ShootingResult solve_gait_multiple_shooting(const HybridModel& model, const Eige
         durations[k] = probe.phase_durations[k] * period_guess / probe.period;
   }
   return solve_from_durations(model, guess, std::move(durations), p, options, integrator, start,
-                              period_guess);
+                              period_guess, Routes::kAll);
 }
 
 namespace {
 
 // The solve without a period guess: the guess's own step gives the phase durations (a
-// guess that falls has none, and that is the result). `routes`: the public solve's
-// (solve_from_durations) or, for the search, the anchored solve alone.
-enum class Routes { kAll, kAnchoredOnly };
+// guess that falls has none, and that is the result).
 
 ShootingResult solve_from_guess_step(const HybridModel& model, const Eigen::VectorXd& guess,
                                      const Eigen::VectorXd& p, const ShootingOptions& options,
@@ -944,12 +953,8 @@ ShootingResult solve_from_guess_step(const HybridModel& model, const Eigen::Vect
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
-  const bool own_reference = options.reference.state || options.reference.period;
-  if (routes == Routes::kAll || !options.anchor_to_guess || own_reference)
-    return solve_from_durations(model, guess, probe.phase_durations, p, options, integrator, start,
-                                std::nullopt);
-  return solve_anchored(model, guess, probe.phase_durations, p, options, integrator, start,
-                        limits_of(options, start));
+  return solve_from_durations(model, guess, probe.phase_durations, p, options, integrator, start,
+                              std::nullopt, routes);
 }
 
 }  // namespace

@@ -166,8 +166,10 @@ void print_gait(std::ostream& out, const Problem& problem, const FoundGait& fp,
   out << fp.solver << ": " << fp.iterations << " iterations, " << fixed(fp.seconds * 1e3, 2)
       << " ms; event simulation check: max |P(x) - x| = " << sci(fp.residual) << "\n";
   // Which of Ipopt's routes answered (shooting.hpp, anchor_to_guess).
-  const auto route = fp.message.find("; route: ");
-  if (route != std::string::npos) out << fp.solver << " route: " << fp.message.substr(route + 9) << "\n";
+  const std::string route_mark = "; route: ";
+  const auto route = fp.message.find(route_mark);
+  if (route != std::string::npos)
+    out << fp.solver << " route: " << fp.message.substr(route + route_mark.size()) << "\n";
 }
 
 nlohmann::ordered_json search_json(const Problem& problem, const SearchResult& search) {
