@@ -134,8 +134,9 @@ set_target_properties(gaitcycle_walkers PROPERTIES EXPORT_NAME walkers)
 # Command-line tool, installed as bin/gaitcycle.
 if(GAITCYCLE_BUILD_CLI)
   find_package(CLI11 REQUIRED)
-  add_executable(gaitcycle_cli
-    src/cli/main.cpp
+  # Everything of the tool but main(): a library, so that the tests and fuzz targets can
+  # drive its parts (the pictures' scripts, the readers of its outputs) in-process.
+  add_library(gaitcycle_cli_core STATIC
     src/cli/cli_common.cpp
     src/cli/output_path.cpp
     src/cli/report.cpp
@@ -174,10 +175,14 @@ if(GAITCYCLE_BUILD_CLI)
     src/cli/basin_command.cpp
     src/cli/basin_merge_command.cpp
   )
-  set_target_properties(gaitcycle_cli PROPERTIES OUTPUT_NAME gaitcycle)
-  target_include_directories(gaitcycle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(gaitcycle_cli PRIVATE gaitcycle gaitcycle_walkers
+  target_include_directories(gaitcycle_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+  target_link_libraries(gaitcycle_cli_core PUBLIC gaitcycle gaitcycle_walkers
     nlohmann_json::nlohmann_json CLI11::CLI11)
+  gaitcycle_set_warnings(gaitcycle_cli_core)
+  add_executable(gaitcycle_cli src/cli/main.cpp)
+  set_target_properties(gaitcycle_cli PROPERTIES OUTPUT_NAME gaitcycle)
+  target_link_libraries(gaitcycle_cli PRIVATE gaitcycle_cli_core)
   gaitcycle_set_warnings(gaitcycle_cli)
   if(GAITCYCLE_STATIC_CLI AND NOT BUILD_SHARED_LIBS)
     include(cmake/GaitcycleStaticSolvers.cmake)

@@ -1,7 +1,9 @@
 # Fuzz targets: with GAITCYCLE_FUZZ (clang only) the libFuzzer executables that
 # scripts/fuzz runs; with the tests, replay executables (any compiler) and a ctest that runs
 # every seed and every input a fuzz run found (fuzz/regressions/) through each target.
-set(GAITCYCLE_FUZZ_TARGETS fuzz_problem_file fuzz_walker_step)
+set(GAITCYCLE_FUZZ_TARGETS fuzz_problem_file fuzz_walker_step fuzz_plot_input)
+# What each target links besides the library and the walkers: plot_input reads the CLI's files.
+set(GAITCYCLE_FUZZ_LINK_fuzz_plot_input gaitcycle_cli_core)
 
 if(GAITCYCLE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -9,7 +11,7 @@ if(GAITCYCLE_FUZZ)
   endif()
   foreach(target ${GAITCYCLE_FUZZ_TARGETS})
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE gaitcycle gaitcycle_walkers)
+    target_link_libraries(${target} PRIVATE gaitcycle gaitcycle_walkers ${GAITCYCLE_FUZZ_LINK_${target}})
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
@@ -18,7 +20,7 @@ endif()
 if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_FUZZ)
   foreach(target ${GAITCYCLE_FUZZ_TARGETS})
     add_executable(${target}_replay replay_main.cpp ${target}.cpp)
-    target_link_libraries(${target}_replay PRIVATE gaitcycle gaitcycle_walkers)
+    target_link_libraries(${target}_replay PRIVATE gaitcycle gaitcycle_walkers ${GAITCYCLE_FUZZ_LINK_${target}})
     gaitcycle_set_warnings(${target}_replay)
   endforeach()
   add_test(NAME fuzz_regressions_problem_file
@@ -27,5 +29,9 @@ if(GAITCYCLE_BUILD_TESTS AND NOT GAITCYCLE_FUZZ)
   add_test(NAME fuzz_regressions_walker_step
     COMMAND fuzz_walker_step_replay
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/walker_step ${CMAKE_CURRENT_SOURCE_DIR}/regressions/walker_step)
-  set_tests_properties(fuzz_regressions_problem_file fuzz_regressions_walker_step PROPERTIES LABELS fuzz)
+  add_test(NAME fuzz_regressions_plot_input
+    COMMAND fuzz_plot_input_replay
+            ${CMAKE_CURRENT_SOURCE_DIR}/corpus/plot_input ${CMAKE_CURRENT_SOURCE_DIR}/regressions/plot_input)
+  set_tests_properties(fuzz_regressions_problem_file fuzz_regressions_walker_step fuzz_regressions_plot_input
+    PROPERTIES LABELS fuzz)
 endif()

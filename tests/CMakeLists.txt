@@ -30,11 +30,12 @@ add_executable(gaitcycle_tests
   test_interrupts.cpp
   test_output_files.cpp
   test_limits.cpp
+  test_plot_safety.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/problems/walkers ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(gaitcycle_tests PRIVATE gaitcycle gaitcycle_walkers GTest::gtest_main
+target_link_libraries(gaitcycle_tests PRIVATE gaitcycle gaitcycle_walkers gaitcycle_cli_core GTest::gtest_main
   nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_definitions(gaitcycle_tests PRIVATE
   GAITCYCLE_CLI="$<TARGET_FILE:gaitcycle_cli>"

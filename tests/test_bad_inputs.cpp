@@ -261,6 +261,27 @@ const std::vector<BadInput>& cases() {
     t.push_back({"PlotInputIsAFifo", Setup::kFifo, nullptr, "plot angles {file} --out {out}.png", 2,
                  ": is a named pipe (FIFO), not a regular file"});
     t.push_back(file_case("PlotFolderIsAFile", "not a folder", "find {p} --plot", 2, ": not a folder"));
+    // --- pictures of others' files (issue 21: names reach gnuplot scripts) --------------------
+    const auto branch = [](const std::string& model, const std::string& parameter, const std::string& state,
+                           const std::string& points) {
+      const std::string point = R"({"parameter": 0.009, "fixed_point": [0.2, 0.4, -0.2, -0.016], "period": 3.9,
+          "step_periods": [3.9], "eigenvalues": [[0.5, 0], [0.1, 0], [0, 0], [0, 0]],
+          "max_abs_eigenvalue": 0.5, "stable": true})";
+      return R"({"model": ")" + model + R"(", "params": {"gamma": 0.009}, "parameter": ")" + parameter +
+             R"(", "state_names": [")" + state + R"(", "phi", "theta_st_dot", "phi_dot"], "branches": [
+             {"cycle_steps": 1, "status": "start_failed", "bifurcations": [], "points": [)" +
+             (points.empty() ? "" : point) + "]}]}";
+    };
+    t.push_back(file_case("PlotBranchModelWithANewline", branch("simplest\\nsystem('touch PWNED')", "gamma", "theta_st", "p"),
+                          "plot branch --out {out}.png", 2, ": model: \"simplest\\nsystem('touch PWNED')\" is not a model gaitcycle knows"));
+    t.push_back(file_case("PlotBranchParameterWithANewline", branch("simplest", "gamma\\nsystem('x')", "theta_st", "p"),
+                          "plot multipliers --out {out}.png", 2, ": parameter: \"gamma\\nsystem('x')\" is not a parameter of simplest"));
+    t.push_back(file_case("PlotBranchStateWithANewline", branch("simplest", "gamma", "theta_st\\nsystem('x')", "p"),
+                          "plot branch --out {out}.png", 2, ": state_names[0]: \"theta_st\\nsystem('x')\" is not simplest's state \"theta_st\""));
+    t.push_back(file_case("PlotBranchOfNoPoints", branch("simplest", "gamma", "theta_st", ""),
+                          "plot branch --out {out}.png", 2, ": branches: no points to draw: every branch is empty (its status: \"start_failed\")"));
+    t.push_back(flag_case("PlotOutNameWithANewline", "plot angles {p} --out '{out}\nsystem(1).png'", 2,
+                          "the file name has a control character or bytes that are not UTF-8"));
     // --- more values ------------------------------------------------------------------------
     t.push_back(file_case("DenormalIsANumberNotANonFinite", with_guess(R"("integrator": {"abs_tol": 1e-320})"),
                           "simulate", 2, "integrator.abs_tol = 1e-320: must be a number in [1e-15, 1)"));

@@ -230,21 +230,40 @@ TEST_F(Plot, BranchDataIsTheContinueJson) {
   const DataSets data = read_data(dir + "/branch.dat");
   ASSERT_EQ(data.size(), 3u) << "points, step periods, bifurcations";
   // Set 0: every point in order, its numbers exactly the JSON's (shortest round-trip text
-  // both ways).
-  std::size_t row = 0;
-  for (std::size_t b = 0; b < 2; ++b)
-    for (const auto& p : branches["branches"][b]["points"]) {
+  // both ways), and each bifurcation between the two points it lies between, stable like
+  // the stable one: the solid (stable) curve reaches the doubling, the dashed goes on.
+  std::size_t row = 0, bifurcation_rows = 0;
+  const auto expect_row = [&](const DataRow& d, std::size_t b, const nlohmann::json& p, double stable) {
+    EXPECT_EQ(d[0], double(b));
+    EXPECT_EQ(d[1], branches["branches"][b]["cycle_steps"].get<double>());
+    EXPECT_EQ(d[2], p["parameter"].get<double>());
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(d[3 + i], p["fixed_point"][i].get<double>());
+    EXPECT_EQ(d[7], p["period"].get<double>());
+    EXPECT_EQ(d[8], p["max_abs_eigenvalue"].get<double>());
+    EXPECT_EQ(d[9], stable);
+  };
+  for (std::size_t b = 0; b < 2; ++b) {
+    const auto& points = branches["branches"][b]["points"];
+    const auto& bifs = branches["branches"][b]["bifurcations"];
+    for (std::size_t i = 0; i < points.size(); ++i) {
       ASSERT_LT(row, data[0].size());
-      const DataRow& d = data[0][row++];
-      EXPECT_EQ(d[0], double(b));
-      EXPECT_EQ(d[1], branches["branches"][b]["cycle_steps"].get<double>());
-      EXPECT_EQ(d[2], p["parameter"].get<double>());
-      for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(d[3 + i], p["fixed_point"][i].get<double>());
-      EXPECT_EQ(d[7], p["period"].get<double>());
-      EXPECT_EQ(d[8], p["max_abs_eigenvalue"].get<double>());
-      EXPECT_EQ(d[9], p["stable"].get<bool>() ? 1.0 : 0.0);
+      expect_row(data[0][row++], b, points[i], points[i]["stable"].get<bool>() ? 1.0 : 0.0);
+      for (const auto& bif : bifs) {
+        if (i + 1 == points.size()) break;
+        const double lo = std::min(points[i]["parameter"].get<double>(), points[i + 1]["parameter"].get<double>());
+        const double hi = std::max(points[i]["parameter"].get<double>(), points[i + 1]["parameter"].get<double>());
+        const double at = bif["parameter"].get<double>();
+        if (at < lo || at > hi) continue;
+        ASSERT_LT(row, data[0].size());
+        const bool stable_side = points[i]["stable"].get<bool>() || points[i + 1]["stable"].get<bool>();
+        EXPECT_NE(points[i]["stable"], points[i + 1]["stable"]) << "a doubling changes the stability";
+        expect_row(data[0][row++], b, bif, stable_side ? 1.0 : 0.0);
+        ++bifurcation_rows;
+      }
     }
+  }
   EXPECT_EQ(row, data[0].size());
+  EXPECT_EQ(bifurcation_rows, 1u) << "the period doubling, on the period-1 branch";
   // Set 1: one curve for the period-1 branch's step, two for the period-2 branch's.
   std::set<std::pair<double, double>> curves;
   for (const DataRow& d : data[1]) curves.insert({d[0], d[3]});

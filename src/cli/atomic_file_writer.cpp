@@ -17,9 +17,9 @@ namespace {
 
 // The temporaries alive, for the signal handler: fixed buffers (a handler may not
 // allocate), each holding a complete name whenever its flag is set. A command writes one
-// or two files at a time; a writer that finds no free slot still works, and only a second
-// signal would leave its temporary.
-constexpr int kSlots = 8;
+// or two files at a time, a --plot set up to 12 (four pictures of three files); a writer
+// that finds no free slot still works, and only a second signal would leave its temporary.
+constexpr int kSlots = 16;
 char slot_names[kSlots][PATH_MAX + 1];
 std::atomic<bool> slot_taken[kSlots];
 std::atomic<bool> slot_armed[kSlots];

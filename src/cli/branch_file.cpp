@@ -7,6 +7,7 @@
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "plot_text.hpp"
+#include "schema.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -17,7 +18,7 @@ struct Reader {
   const std::string& source;
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InvalidInput(echo_path(source) + ": " + field + ": " + what +
+    throw InvalidInput(echo_path(source) + ": " + echo_path(field) + ": " + what +
                        " (a `gaitcycle continue` JSON: its --json output or --out FILE.json)");
   }
   const Json& member(const Json& j, const std::string& field, const std::string& key) const {
@@ -37,6 +38,15 @@ struct Reader {
   std::string text(const Json& j, const std::string& field) const {
     if (!j.is_string()) fail(field, "expected a string");
     return j.get<std::string>();
+  }
+  // A name that must be one of `accepted` (names reach the pictures' scripts: only the
+  // model's own are drawn).
+  std::string one_of(const Json& j, const std::string& field, const std::vector<std::string>& accepted,
+                     const std::string& whose) const {
+    const std::string name = text(j, field);
+    if (std::find(accepted.begin(), accepted.end(), name) == accepted.end())
+      fail(field, echo_text(name) + " is not " + whose + " (one of " + schema::choice_list(accepted) + ")");
+    return name;
   }
 
   BranchFilePoint point(const Json& j, const std::string& at, std::size_t n) const {
@@ -71,21 +81,37 @@ BranchFile read_branch_json(const nlohmann::ordered_json& j, const std::string& 
   const Reader r{source};
   BranchFile f;
   f.source = source;
-  f.model = r.text(r.member(j, "", "model"), "model");
-  f.parameter = r.text(r.member(j, "", "parameter"), "parameter");
+  f.model = r.one_of(r.member(j, "", "model"), "model", cli_registry().names(), "a model gaitcycle knows");
+  const auto model = cli_registry().create(f.model);
+  std::vector<std::string> parameters;
+  for (const ParameterSpec& spec : model->info().parameters) parameters.push_back(spec.name);
+  const std::string whose = "a parameter of " + f.model;
+  f.parameter = r.one_of(r.member(j, "", "parameter"), "parameter", parameters, whose);
+  for (const ParameterSpec& spec : model->info().parameters)
+    if (spec.name == f.parameter) f.parameter_spec = spec;
   const Json& params = r.member(j, "", "params");
   if (!params.is_object()) r.fail("params", "expected an object of numbers");
   f.params.resize(Eigen::Index(params.size()));
   for (const auto& [name, value] : params.items()) {
+    r.one_of(Json(name), "params." + name, parameters, whose);
     f.params[Eigen::Index(f.parameter_names.size())] = r.number(value, "params." + name);
     f.parameter_names.push_back(name);
   }
+  const std::vector<std::string>& states = model->info().state_names;
   const Json& names = r.member(j, "", "state_names");
-  if (!names.is_array() || names.empty()) r.fail("state_names", "expected an array of names");
-  for (std::size_t i = 0; i < names.size(); ++i)
-    f.state_names.push_back(r.text(names[i], "state_names[" + std::to_string(i) + "]"));
+  if (!names.is_array() || names.size() != states.size())
+    r.fail("state_names", "expected the " + std::to_string(states.size()) + " state names of " + f.model +
+                              " (" + schema::choice_list(states) + ")");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string at = "state_names[" + std::to_string(i) + "]";
+    const std::string name = r.text(names[i], at);
+    if (name != states[i]) r.fail(at, echo_text(name) + " is not " + f.model + "'s state " + echo_text(states[i]));
+    f.state_names.push_back(name);
+  }
+  const std::vector<std::string> types = {"fold", "period_doubling", "neimark_sacker"};
   const Json& branches = r.member(j, "", "branches");
   if (!branches.is_array() || branches.empty()) r.fail("branches", "expected a non-empty array");
+  std::size_t drawn = 0;
   for (std::size_t b = 0; b < branches.size(); ++b) {
     const std::string at = "branches[" + std::to_string(b) + "].";
     BranchFileBranch branch;
@@ -97,23 +123,19 @@ BranchFile read_branch_json(const nlohmann::ordered_json& j, const std::string& 
     if (!points.is_array()) r.fail(at + "points", "expected an array");
     for (std::size_t i = 0; i < points.size(); ++i)
       branch.points.push_back(r.point(points[i], at + "points[" + std::to_string(i) + "].", names.size()));
+    drawn += branch.points.size();
     const Json& bifs = r.member(branches[b], at, "bifurcations");
     if (!bifs.is_array()) r.fail(at + "bifurcations", "expected an array");
     for (std::size_t i = 0; i < bifs.size(); ++i) {
       const std::string bat = at + "bifurcations[" + std::to_string(i) + "].";
-      branch.bifurcations.push_back(
-          {r.text(r.member(bifs[i], bat, "type"), bat + "type"), r.point(bifs[i], bat, names.size())});
+      branch.bifurcations.push_back({r.one_of(r.member(bifs[i], bat, "type"), bat + "type", types, "a bifurcation type"),
+                                     r.point(bifs[i], bat, names.size())});
     }
     f.branches.push_back(std::move(branch));
   }
-  // The continued parameter's description (for the axis label), if the model is built in.
-  try {
-    const auto model = cli_registry().create(f.model);
-    for (const ParameterSpec& spec : model->info().parameters)
-      if (spec.name == f.parameter) f.parameter_spec = spec;
-  } catch (const InvalidInput&) {
-    // A model we do not know: the axis is labelled with the parameter's name alone.
-  }
+  if (drawn == 0)
+    r.fail("branches", "no points to draw: every branch is empty (its status: " +
+                           echo_text(f.branches.front().status) + ")");
   return f;
 }
 

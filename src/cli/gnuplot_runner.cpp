@@ -14,9 +14,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "atomic_file_writer.hpp"
 #include "echo.hpp"
 #include "gaitcycle/errors.hpp"
+#include "plot_text.hpp"
 #include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
@@ -25,13 +25,6 @@ namespace {
 bool is_executable_file(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// gnuplot's single-quoted string (no escapes; a quote is doubled).
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
-  return q + "'";
 }
 
 struct Run {
@@ -117,33 +110,46 @@ std::string find_gnuplot() {
                      "(apt-get install gnuplot-nox, or scripts/setup-deps)");
 }
 
-void render_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
-                    const std::string& flag) {
+DrawnPicture::DrawnPicture(const PictureFiles& files, const std::string& flag)
+    : data_(std::make_unique<AtomicFileWriter>(files.path(files.data), flag)),
+      script_(std::make_unique<AtomicFileWriter>(files.path(files.script), flag)),
+      image_(std::make_unique<AtomicFileWriter>(files.path(files.image), flag)) {}
+
+void DrawnPicture::commit() {
+  data_->commit();
+  script_->commit();
+  image_->commit();
+}
+
+DrawnPicture draw_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
+                          const std::string& flag) {
   // All three under unique temporaries beside them (atomic_file_writer.hpp): gnuplot reads
   // the data and script and draws the image there, and only a picture it drew without a
-  // word is renamed into place, with its data and script. Any failure, or a second
-  // signal, leaves none of them; a user's NAME.png.partial is never touched.
-  AtomicFileWriter data(files.path(files.data), flag), script(files.path(files.script), flag),
-      image(files.path(files.image), flag);
-  data.write(picture.data);
-  data.flush();
-  script.write(picture.script);
-  script.flush();
+  // word is kept, for commit() to rename into place. Any failure, or a second signal,
+  // leaves none of them; a user's NAME.png.partial is never touched.
+  DrawnPicture drawn(files, flag);
+  drawn.data_->write(picture.data);
+  drawn.data_->flush();
+  drawn.script_->write(picture.script);
+  drawn.script_->flush();
   const auto name = [](const AtomicFileWriter& file) {  // relative to files.directory
     const std::string& path = file.temporary();
     return path.substr(path.find_last_of('/') + 1);
   };
   const Run run = run_in(files.directory, {gnuplot, "-e",
-                                           "datafile = " + quoted(name(data)) + "; outfile = " +
-                                               quoted(name(image)),
-                                           name(script)});
+                                           "datafile = " + gp_quote(name(*drawn.data_)) +
+                                               "; outfile = " + gp_quote(name(*drawn.image_)),
+                                           name(*drawn.script_)});
   const std::string said = unexpected_output(run.output);
   if (run.exit_code != 0 || !said.empty())
     throw std::runtime_error("gnuplot failed to draw " + files.path(files.image) + " (exit " +
                              std::to_string(run.exit_code) + ")" + (said.empty() ? "" : ": " + said));
-  data.commit();
-  script.commit();
-  image.commit();
+  return drawn;
+}
+
+void render_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
+                    const std::string& flag) {
+  draw_picture(gnuplot, files, picture, flag).commit();
 }
 
 }  // namespace gaitcycle::cli

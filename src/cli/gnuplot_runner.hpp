@@ -3,8 +3,10 @@
 // image are written under temporary names, gnuplot renders from those, and only when it
 // succeeded are all three renamed to theirs. A failed run leaves none of them behind.
 
+#include <memory>
 #include <string>
 
+#include "atomic_file_writer.hpp"
 #include "plot_files.hpp"
 
 namespace gaitcycle::cli {
@@ -20,6 +22,23 @@ struct Picture {
   std::string data;
   std::string script;
 };
+
+/// A picture rendered into temporaries beside its three files, not yet in place: commit()
+/// renames all three; destroyed without it, it removes them.
+class DrawnPicture {
+ public:
+  DrawnPicture(const PictureFiles& files, const std::string& flag);
+  void commit();
+
+ private:
+  friend DrawnPicture draw_picture(const std::string&, const PictureFiles&, const Picture&,
+                                   const std::string&);
+  std::unique_ptr<AtomicFileWriter> data_, script_, image_;
+};
+
+/// Renders `picture` into temporaries (the rules of render_picture), leaving them there.
+DrawnPicture draw_picture(const std::string& gnuplot, const PictureFiles& files, const Picture& picture,
+                          const std::string& flag = "--out");
 
 /// Writes and renders `picture` into `files`. gnuplot runs in files.directory with its
 /// output captured: on success it must print nothing (an animation's frame count aside);

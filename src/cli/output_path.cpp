@@ -27,6 +27,11 @@ OutputFormat check_output_path(const std::string& path, const std::string& flag)
   if (ext != ".json" && ext != ".csv")
     fail(flag, path, std::string(ext.empty() ? "no extension" : "extension " + echo_text(ext)) +
                          ": must end in .json (the --json object) or .csv (the table)");
+  check_output_target(path, flag);
+  return ext == ".json" ? OutputFormat::kJson : OutputFormat::kCsv;
+}
+
+void check_output_target(const std::string& path, const std::string& flag) {
   const std::string folder = folder_of(path);
   struct stat st {};
   if (::stat(folder.c_str(), &st) != 0)
@@ -39,7 +44,6 @@ OutputFormat check_output_path(const std::string& path, const std::string& flag)
     if (!S_ISREG(st.st_mode))
       fail(flag, path, "exists and is not a regular file (a device, pipe or socket would be replaced)");
   }
-  return ext == ".json" ? OutputFormat::kJson : OutputFormat::kCsv;
 }
 
 }  // namespace gaitcycle::cli

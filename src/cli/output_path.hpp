@@ -27,4 +27,9 @@ inline std::string name_of(const std::string& path) {
 /// InvalidInput naming `flag`, the path and what is accepted.
 OutputFormat check_output_path(const std::string& path, const std::string& flag = "--out");
 
+/// Checks that `path` can be made or replaced by a file: its folder exists and is
+/// writable, and the path is not a directory, device, pipe or socket (a symbolic link is
+/// followed). InvalidInput naming `flag` and the path otherwise.
+void check_output_target(const std::string& path, const std::string& flag);
+
 }  // namespace gaitcycle::cli

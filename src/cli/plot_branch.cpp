@@ -38,6 +38,10 @@ struct Panel {
   int bifurcation_column;  ///< the same quantity in data set 2
   int label_column;        ///< the bifurcation's label in data set 2
   std::string ylabel;
+  double lo = INFINITY, hi = -INFINITY;  ///< of the values drawn
+  void include(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
 };
 
 // The panel's curves, as plot clauses. Without bifurcations their data set holds one row
@@ -76,6 +80,36 @@ std::vector<std::string> legend_entries(const BranchFile& f) {
   return clauses;
 }
 
+// A branch's points as drawn: its own, with each located bifurcation put between the two
+// points it lies between, stable where either neighbour is, so that the solid curve of a
+// stable part reaches the bifurcation instead of ending at the last stable point.
+struct DrawnPoint {
+  const BranchFilePoint* point;
+  bool stable;
+};
+
+std::vector<DrawnPoint> drawn_points(const BranchFileBranch& branch) {
+  std::vector<DrawnPoint> drawn;
+  for (const BranchFilePoint& p : branch.points) drawn.push_back({&p, p.stable});
+  for (const BranchFileBifurcation& bif : branch.bifurcations) {
+    const BranchFilePoint& b = bif.point;
+    // Between the pair whose parameters bracket it, preferring one whose stability
+    // changes, then the one nearest in state.
+    std::size_t best = drawn.size();
+    double best_score = INFINITY;
+    for (std::size_t i = 0; i + 1 < drawn.size(); ++i) {
+      const BranchFilePoint &p = *drawn[i].point, &q = *drawn[i + 1].point;
+      if (b.parameter < std::min(p.parameter, q.parameter) || b.parameter > std::max(p.parameter, q.parameter))
+        continue;
+      const double score = (p.x - b.x).norm() + (q.x - b.x).norm() + (drawn[i].stable != drawn[i + 1].stable ? 0 : 1e6);
+      if (score < best_score) best_score = score, best = i;
+    }
+    if (best == drawn.size()) continue;
+    drawn.insert(drawn.begin() + std::ptrdiff_t(best) + 1, {&b, drawn[best].stable || drawn[best + 1].stable});
+  }
+  return drawn;
+}
+
 }  // namespace
 
 Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
@@ -86,13 +120,17 @@ Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
   std::vector<std::string> columns = {"branch", "cycle_steps", f.parameter};
   columns.insert(columns.end(), f.state_names.begin(), f.state_names.end());
   for (const char* c : {"period", "max_abs_multiplier", "stable"}) columns.push_back(c);
-  table.begin_set("points (a curve per branch; the continue JSON's points in order)", columns);
+  table.begin_set("points (a curve per branch; the continue JSON's points in order, each "
+                  "bifurcation between the two it lies between)", columns);
+  std::vector<std::vector<DrawnPoint>> drawn;
+  for (const BranchFileBranch& branch : f.branches) drawn.push_back(drawn_points(branch));
   for (std::size_t b = 0; b < f.branches.size(); ++b) {
     table.break_curve();
-    for (const BranchFilePoint& p : f.branches[b].points) {
+    for (const DrawnPoint& d : drawn[b]) {
+      const BranchFilePoint& p = *d.point;
       std::vector<double> row = {double(b), double(f.branches[b].cycle_steps), p.parameter};
       row.insert(row.end(), p.x.data(), p.x.data() + n);
-      row.insert(row.end(), {p.period, p.max_abs_multiplier, p.stable ? 1.0 : 0.0});
+      row.insert(row.end(), {p.period, p.max_abs_multiplier, d.stable ? 1.0 : 0.0});
       table.row(row);
     }
   }
@@ -101,10 +139,10 @@ Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
   for (std::size_t b = 0; b < f.branches.size(); ++b)
     for (int k = 0; k < f.branches[b].cycle_steps; ++k) {
       table.break_curve();
-      for (const BranchFilePoint& p : f.branches[b].points)
-        if (k < int(p.step_periods.size()))
-          table.row({double(b), double(f.branches[b].cycle_steps), p.parameter, double(k),
-                     p.step_periods[std::size_t(k)], p.stable ? 1.0 : 0.0});
+      for (const DrawnPoint& d : drawn[b])
+        if (k < int(d.point->step_periods.size()))
+          table.row({double(b), double(f.branches[b].cycle_steps), d.point->parameter, double(k),
+                     d.point->step_periods[std::size_t(k)], d.stable ? 1.0 : 0.0});
     }
   columns = {"branch", "cycle_steps", f.parameter};
   columns.insert(columns.end(), f.state_names.begin(), f.state_names.end());
@@ -143,12 +181,21 @@ Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
                           (is_rate(f.state_names[std::size_t(i)]) ? kRateUnit : kAngleUnit)});
   panels.push_back({1, 5, 6, 6 + n, 8 + n, std::string("step period ") + kTimeUnit});
   panels.push_back({0, 5 + n, 6 + n, 5 + n, 8 + n, "max |μ| [-]"});
+  const auto values_of = [&](const BranchFilePoint& p) {
+    for (int i = 0; i < n; ++i) panels[std::size_t(i)].include(p.x[i]);
+    for (double t : p.step_periods) panels[std::size_t(n)].include(t);
+    panels[std::size_t(n) + 1].include(p.max_abs_multiplier);
+  };
+  for (const BranchFileBranch& b : f.branches) {
+    for (const BranchFilePoint& p : b.points) values_of(p);
+    for (const BranchFileBifurcation& bif : b.bifurcations) values_of(bif.point);
+  }
   const int rows = (int(panels.size()) + 1) / 2;
 
   std::ostringstream s;
   s << script_head(files, "branch diagram", 1300, 150 + 300 * rows)
     << "set xlabel " << gp_quote(branch_parameter_label(f)) << "\n"
-    << tics_command("x", lo, hi, 5) << "set mxtics 2\nset autoscale xfix\n"
+    << tics_command("x", lo, hi, 5) << "set mxtics 2\nset autoscale xfix\n" << range_command("x", lo, hi)
     << "set key at screen 0.805,0.9 left top vertical Left reverse nobox\n"
     << "set multiplot layout " << rows << ",2 margins 0.08,0.79," << 0.25 / rows
     << "," << 1 - 0.25 / rows << " spacing 0.09,0.08 title "
@@ -160,7 +207,9 @@ Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
            "lc rgb '#000000'\nset label 1 '|μ| = 1' at graph 0.02, first 1 offset 0,char 0.7 font ',11'\n";
     std::vector<std::string> clauses = i == 0 ? legend_entries(f) : std::vector<std::string>{};
     for (const std::string& c : panel_curves(panels[i], f, any_bifurcation)) clauses.push_back(c);
-    s << "set ylabel " << gp_quote(panels[i].ylabel) << "\n" << plot_command(clauses);
+    s << "set ylabel " << gp_quote(panels[i].ylabel) << "\n"
+      << "set yrange [*:*]\n" << range_command("y", panels[i].lo, panels[i].hi, multipliers)
+      << plot_command(clauses);
     if (i == 0) s << "set key off\n";
   }
   s << "unset multiplot\n";

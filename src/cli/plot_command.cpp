@@ -1,9 +1,13 @@
 // gaitcycle plot KIND INPUT --out FILE, and the --plot DIR sets of find and continue.
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -11,7 +15,9 @@
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/feasibility.hpp"
 #include "echo.hpp"
+#include "gnuplot_runner.hpp"
 #include "input_file.hpp"
+#include "output_path.hpp"
 #include "schema.hpp"
 #include "plot_kinds.hpp"
 #include "plot_sets.hpp"
@@ -47,6 +53,32 @@ void check_flags(const PlotArgs& args, bool problem_input) {
     if (!args.solver.empty()) refuse("--solver", "a problem file");
   }
   if (!args.fixed_point.empty() && args.kind != "basin") refuse("--fixed-point", "plot basin");
+}
+
+// Folders that prepare_plot_directory made in this run: removed again (when empty) if their
+// pictures could not all be drawn, so that a failed --plot leaves nothing behind.
+std::vector<std::string>& made_plot_directories() {
+  static std::vector<std::string> made;
+  return made;
+}
+
+// Draws every picture of a --plot set into temporaries, then puts them all in place: a
+// failure (gnuplot, a full disk) leaves neither new pictures nor a folder made for them.
+void draw_picture_set(const std::string& dir,
+                      const std::vector<std::pair<PictureFiles, std::function<Picture(const PictureFiles&)>>>& set) {
+  try {
+    const std::string gnuplot = find_gnuplot();
+    std::vector<DrawnPicture> drawn;
+    for (const auto& [files, make] : set) {
+      check_picture_targets(files, "--plot");
+      drawn.push_back(draw_picture(gnuplot, files, make(files), "--plot"));
+    }
+    for (DrawnPicture& picture : drawn) picture.commit();
+  } catch (...) {
+    const auto& made = made_plot_directories();
+    if (std::find(made.begin(), made.end(), dir) != made.end()) ::rmdir(dir.c_str());
+    throw;
+  }
 }
 
 void say_written(const PictureFiles& files) {
@@ -112,6 +144,7 @@ int run_plot(const PlotArgs& args) {
   if (::stat(files.directory.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw InvalidInput("--out = " + echo_text(args.out) + ": its folder " + echo_text(files.directory) +
                        " does not exist");
+  check_picture_targets(files);
   const std::string gnuplot = find_gnuplot();
   if (args.kind == "basin") return plot_basin(args, files, gnuplot);
   // A `continue` result or a problem file: told apart by its "branches".
@@ -132,33 +165,31 @@ void prepare_plot_directory(const std::string& dir) {
   }
   if (::mkdir(dir.c_str(), 0777) != 0)
     throw InvalidInput("--plot = " + echo_text(dir) + ": cannot make this folder (its parent must exist)");
+  made_plot_directories().push_back(dir);
 }
 
 void write_gait_pictures(const DrawnGait& gait, const std::string& dir) {
-  const std::string gnuplot = find_gnuplot();
   const int k = gait.cycle_steps;
-  const auto draw = [&](const std::string& kind, const std::string& name, auto&& make) {
-    const PictureFiles files = picture_files(dir + "/" + name, kind, "--plot");
-    render_picture(gnuplot, files, make(files), "--plot");
+  std::vector<std::pair<PictureFiles, std::function<Picture(const PictureFiles&)>>> set;
+  const auto add = [&](const std::string& kind, const std::string& name, std::function<Picture(const PictureFiles&)> make) {
+    set.emplace_back(picture_files(dir + "/" + name, kind, "--plot"), std::move(make));
   };
   // A period-K gait: its whole cycle (twice for the angles).
-  draw("angles", "angles.png", [&](const PictureFiles& f) { return angles_picture(gait, k > 1 ? 2 * k : 3, f); });
-  draw("phase", "phase.png", [&](const PictureFiles& f) { return phase_picture(gait, k, f); });
-  draw("multipliers", "multipliers.png", [&](const PictureFiles& f) { return gait_multipliers_picture(gait, f); });
+  add("angles", "angles.png", [&](const PictureFiles& f) { return angles_picture(gait, k > 1 ? 2 * k : 3, f); });
+  add("phase", "phase.png", [&](const PictureFiles& f) { return phase_picture(gait, k, f); });
+  add("multipliers", "multipliers.png", [&](const PictureFiles& f) { return gait_multipliers_picture(gait, f); });
   if (describes_bodies(*gait.model, gait.x, gait.params))
-    draw("walk", "walk.gif", [&](const PictureFiles& f) { return walk_picture(gait, std::clamp(k, 4, 16), f); });
+    add("walk", "walk.gif", [&](const PictureFiles& f) { return walk_picture(gait, std::clamp(k, 4, 16), f); });
+  draw_picture_set(dir, set);
 }
 
 void write_branch_pictures(const nlohmann::ordered_json& result, const std::string& source,
                            const std::string& dir) {
-  const std::string gnuplot = find_gnuplot();
   const BranchFile branches = read_branch_json(result, source);
-  for (const std::string kind : {"branch", "multipliers"}) {
-    const PictureFiles files = picture_files(dir + "/" + kind + ".png", kind, "--plot");
-    render_picture(gnuplot, files,
-                   kind == "branch" ? branch_picture(branches, files) : branch_multipliers_picture(branches, files),
-                   "--plot");
-  }
+  draw_picture_set(dir, {{picture_files(dir + "/branch.png", "branch", "--plot"),
+                          [&](const PictureFiles& f) { return branch_picture(branches, f); }},
+                         {picture_files(dir + "/multipliers.png", "multipliers", "--plot"),
+                          [&](const PictureFiles& f) { return branch_multipliers_picture(branches, f); }}});
 }
 
 }  // namespace gaitcycle::cli

@@ -5,6 +5,8 @@
 
 #include "gaitcycle/errors.hpp"
 #include "echo.hpp"
+#include "output_path.hpp"
+#include "plot_text.hpp"
 
 namespace gaitcycle::cli {
 
@@ -37,12 +39,21 @@ PictureFiles picture_files(const std::string& out, const std::string& kind, cons
     files.format = ImageFormat::kGif;
   else
     throw bad(ext.empty() ? std::string("no extension") : "extension " + echo_text(ext));
+  if (!is_printable_utf8(name))
+    throw InvalidInput(flag + " = " + echo_text(out) + ": the file name has a control character or " +
+                       "bytes that are not UTF-8; a picture's name is written into its gnuplot " +
+                       "script, so it must be printable UTF-8");
   const std::string stem = name.substr(0, dot);
   files.directory = slash == std::string::npos ? "." : (slash == 0 ? "/" : out.substr(0, slash));
   files.image = name;
   files.data = stem + ".dat";
   files.script = stem + ".gp";
   return files;
+}
+
+void check_picture_targets(const PictureFiles& files, const std::string& flag) {
+  for (const std::string* name : {&files.image, &files.data, &files.script})
+    check_output_target(files.path(*name), flag);
 }
 
 std::string terminal_command(ImageFormat format, int width_px, int height_px) {

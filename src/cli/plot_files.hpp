@@ -22,9 +22,15 @@ struct PictureFiles {
 
 /// The files of `--out` for a picture of `kind`: .png, .svg or .pdf, and .gif for `walk`
 /// (an animation) only. Anything else is InvalidInput naming the flag, the path and what
-/// is accepted. Checked before any work is done.
+/// is accepted; so is a file name that is not printable UTF-8 (it is written into the
+/// script). Checked before any work is done.
 PictureFiles picture_files(const std::string& out, const std::string& kind,
                            const std::string& flag = "--out");
+
+/// Checks, before any drawing, that the image, data and script paths can each be written
+/// (output_path.hpp's rules): a folder or a device in their place is InvalidInput naming
+/// `flag` and the path.
+void check_picture_targets(const PictureFiles& files, const std::string& flag = "--out");
 
 /// The gnuplot `set terminal` line for the format at a size given in pixels (PDF: at 100
 /// pixels per inch); fonts are DejaVu Sans (the cairo and libgd terminals both find it).

@@ -65,10 +65,11 @@ Picture branch_multipliers_picture(const BranchFile& f, const PictureFiles& file
   table.comment("gaitcycle plot multipliers: every branch point's multipliers on the section, from " +
                 f.source);
   table.begin_set("multipliers", {"branch", "cycle_steps", f.parameter, "re", "im"});
-  double max_abs = 0.0;
+  double max_abs = 0.0, lo = INFINITY, hi = -INFINITY;
   for (std::size_t b = 0; b < f.branches.size(); ++b) {
     for (const BranchFilePoint& p : f.branches[b].points)
       for (const std::complex<double>& mu : p.multipliers) {
+        lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
         table.row({double(b), double(f.branches[b].cycle_steps), p.parameter, mu.real(), mu.imag()});
         max_abs = std::max(max_abs, std::abs(mu));
       }
@@ -105,7 +106,7 @@ Picture branch_multipliers_picture(const BranchFile& f, const PictureFiles& file
     << "set title " << gp_quote("multipliers along the branches: " + branch_title(f) + beyond) << "\n"
     << complex_axes() << square_axes(std::min(max_abs, kFrame))
     << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
-    << "set autoscale cbfix\n"
+    << "set autoscale cbfix\n" << range_command("cb", lo, hi)
     << "set cblabel " << gp_quote(branch_parameter_label(f)) << "\n";
   std::vector<std::string> clauses = {kUnitCircle};
   static const int kPointTypes[] = {7, 5, 9, 11, 13, 15};

@@ -1,5 +1,6 @@
 #include "plot_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -23,6 +24,29 @@ std::string letter(const std::string& word) {
   return it == greek().end() ? enhanced_literal(word) : it->second;
 }
 
+// Bytes of the valid UTF-8 character at text[i] (RFC 3629: no overlong forms, no
+// surrogates, at most U+10FFFF), or 0 if none starts there.
+std::size_t utf8_character_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if (c >= 0xE1 && c <= 0xEC) n = 3;
+  else if (c == 0xED) n = 3, hi = 0x9F;
+  else if (c >= 0xEE && c <= 0xEF) n = 3;
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else return 0;
+  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return n;
+}
+
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(' ');
   const auto b = s.find_last_not_of(' ');
@@ -31,9 +55,29 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
+std::string gp_safe_text(const std::string& text) {
+  static const char kReplacement[] = "\xEF\xBF\xBD";  // U+FFFD
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_character_length(text, i);
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (length == 0 || (length == 1 && (c < 0x20 || c == 0x7f))) {
+      out += kReplacement;
+      ++i;
+    } else {
+      out.append(text, i, length);
+      i += length;
+    }
+  }
+  return out;
+}
+
+bool is_printable_utf8(const std::string& text) { return gp_safe_text(text) == text; }
+
 std::string gp_quote(const std::string& text) {
   std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("''") : std::string(1, c);
+  for (char c : gp_safe_text(text)) q += c == '\'' ? std::string("''") : std::string(1, c);
   return q + "'";
 }
 
@@ -100,6 +144,19 @@ std::string tics_command(const std::string& axis, double lo, double hi, int coun
   return text;
 }
 
+std::string range_command(const std::string& axis, double lo, double hi, bool log_scale) {
+  // Spans within a few ulps of the values are what gnuplot calls empty.
+  const double scale = std::max({std::abs(lo), std::abs(hi), 1e-300});
+  if (!(std::isfinite(lo) && std::isfinite(hi)) || hi - lo > 1e-9 * scale)
+    return "";
+  const double mid = 0.5 * (lo + hi);
+  const double a = log_scale ? mid / 1.1 : mid - std::max(1e-3 * std::abs(mid), 1e-3);
+  const double b = log_scale ? mid * 1.1 : mid + std::max(1e-3 * std::abs(mid), 1e-3);
+  char text[128];
+  std::snprintf(text, sizeof text, "set %srange [%.17g:%.17g]\n", axis.c_str(), a, b);
+  return text;
+}
+
 std::string plot_command(const std::vector<std::string>& clauses) {
   std::string s = "plot \\\n";
   for (std::size_t i = 0; i < clauses.size(); ++i)
@@ -109,9 +166,9 @@ std::string plot_command(const std::vector<std::string>& clauses) {
 
 std::string script_head(const PictureFiles& files, const std::string& what, int width_px,
                         int height_px) {
-  return "# " + files.script + ": " + what + ", written by gaitcycle plot.\n" +
-         "# Redraw it from this folder: gnuplot " + files.script + "  (reads " + files.data +
-         ", writes " + files.image + ")\n" +
+  return "# " + gp_safe_text(files.script) + ": " + what + ", written by gaitcycle plot.\n" +
+         "# Redraw it from this folder: gnuplot " + gp_safe_text(files.script) + "  (reads " +
+         gp_safe_text(files.data) + ", writes " + gp_safe_text(files.image) + ")\n" +
          "if (!exists('datafile')) datafile = " + gp_quote(files.data) + "\n" +
          "if (!exists('outfile')) outfile = " + gp_quote(files.image) + "\n" +
          "set encoding utf8\n" + terminal_command(files.format, width_px, height_px) + "\n" +

@@ -21,8 +21,18 @@ inline const std::vector<std::string> kColours = {"#0072B2", "#D55E00", "#009E73
                                                   "#E69F00", "#56B4E9", "#000000", "#F0E442"};
 inline const std::string& colour(int i) { return kColours[static_cast<std::size_t>(i) % kColours.size()]; }
 
-/// gnuplot's single-quoted string: no escapes, a quote doubled.
+/// `text` as one line of valid UTF-8: every control byte (below 0x20, and 0x7f) and every
+/// byte that is not part of a valid UTF-8 character becomes U+FFFD. The one place text
+/// reaching a gnuplot script or data file is made safe: gnuplot ends a command at a
+/// newline, so a newline inside a string would start a command of the text's choosing.
+std::string gp_safe_text(const std::string& text);
+
+/// gnuplot's single-quoted string of gp_safe_text(text): a quote doubled, nothing else
+/// special (gnuplot expands backquotes and macros only outside single quotes).
 std::string gp_quote(const std::string& text);
+
+/// Whether `text` is printable UTF-8: no control byte, no invalid sequence.
+bool is_printable_utf8(const std::string& text);
 
 /// `text` shown literally in enhanced mode (its ^ _ @ & ~ { } \ escaped), for a
 /// single-quoted string.
@@ -46,6 +56,11 @@ std::string parameters_text(const std::vector<std::string>& names, const Eigen::
 /// `set Xtics` for about `count` round-numbered tics over [lo, hi] (gnuplot's own choice
 /// crowds narrow panels of a multiplot).
 std::string tics_command(const std::string& axis, double lo, double hi, int count);
+
+/// `set Xrange` padded around data spanning [lo, hi] if that span is empty to gnuplot, else
+/// "" (autoscale draws it): gnuplot warns on an empty range, and a picture whose gnuplot
+/// says anything is a failure, which a one-point branch or a constant component would be.
+std::string range_command(const std::string& axis, double lo, double hi, bool log_scale = false);
 
 /// "plot \\\n  a, \\\n  b\n": a plot command of these clauses, one per line.
 std::string plot_command(const std::vector<std::string>& clauses);
