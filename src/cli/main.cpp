@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
                        "multipliers) or basin CSV (basin)")->required();
   add_checked(*plot_cmd, "--out", plot.out, text, "the image: .png, .svg, .pdf (.gif: walk animated)")
       ->required();
-  add_checked(*plot_cmd, "--steps", plot.steps, integer(L::kPlotSteps), "steps drawn (angles 3, phase 1, walk 4)");
+  add_checked(*plot_cmd, "--steps", plot.steps, integer(L::kPlotSteps), "steps drawn (angles 3, phase 1, walk 4; a walk GIF of more than 400 frames plays faster)");
   add_set_option(*plot_cmd, plot.sets);
   add_checked(*plot_cmd, "--state", plot.state, text, "guess x1,x2,... (overrides guess.state)");
   add_checked(*plot_cmd, "--solver", plot.solver, choice({"ipopt", "newton"}), "ipopt (default) or newton, as in find");

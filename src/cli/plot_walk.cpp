@@ -20,6 +20,9 @@ namespace {
 constexpr double kSecondsPerTimeUnit = 0.31928;  // sqrt(1 m / 9.81 m/s^2)
 constexpr double kSecondsPerFrame = 0.04;
 constexpr int kPosesPerStep = 3;  // in the strip: start, a third and two thirds of each step
+// gnuplot draws a GIF frame in 20-35 ms: longer walks are played faster than real time, so
+// that any --steps makes about this many frames (16 s of animation).
+constexpr int kMaxGifFrames = 400;
 
 struct Bounds {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
@@ -47,7 +50,10 @@ std::string percent_escaped(const std::string& text) {
 Picture walk_picture(const DrawnGait& gait, int steps, const PictureFiles& files) {
   const bool animation = files.format == ImageFormat::kGif;
   const double step_period = gait.period / gait.cycle_steps;
-  const double spacing = animation ? kSecondsPerFrame / kSecondsPerTimeUnit : step_period / kPosesPerStep;
+  const double real_time = kSecondsPerFrame / kSecondsPerTimeUnit;  // time units a frame
+  const double spacing = animation ? std::max(real_time, steps * step_period / kMaxGifFrames)
+                                   : step_period / kPosesPerStep;
+  const double speed = spacing / real_time;
   const WalkTrace trace = trace_walk(gait, steps, spacing);
   const WalkerPoses walker = walker_poses(gait, trace, 0.5 * spacing);
 
@@ -90,8 +96,10 @@ Picture walk_picture(const DrawnGait& gait, int steps, const PictureFiles& files
   bool extra_outlines = false;  // beyond the two legs'
   for (const Pose& pose : walker.poses)
     for (int leg : pose.leg) extra_outlines = extra_outlines || leg == 2;
+  char speed_text[48] = "";
+  if (animation && speed > 1.005) std::snprintf(speed_text, sizeof speed_text, ", played %.3gx real time", speed);
   const std::string title = "walking down the slope: " + gait.title + " (" + gait_summary(gait) + ")" +
-                            fall_note(trace, steps);
+                            fall_note(trace, steps) + speed_text;
   std::ostringstream s;
   s << script_head(files, animation ? "the walker, animated" : "poses of the walker", width, height)
     << "set size ratio -1\n"
