@@ -1,6 +1,8 @@
 #include "continuation_steps.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "echo.hpp"
 #include "format.hpp"
@@ -28,6 +30,20 @@ void require_order(const GivenStep& low, const GivenStep& high) {
   blame(low, "<= " + other(high));
 }
 
+// A given step the parameter's rounding resolves: at least 16 ulp of its largest |value|
+// (below that no point moves), and for the first steps at most the range (one crosses it).
+void require_in_range(const GivenStep& s, const ContinuationOptions& o, bool up_to_range) {
+  if (!s.value) return;
+  const double range = std::abs(o.to - o.from);
+  const double floor = 16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(o.from), std::abs(o.to));
+  if (*s.value < floor)
+    blame(s, ">= " + format_number(floor) + " (16 ulp of " + o.parameter + " = " +
+                 format_number(std::max(std::abs(o.from), std::abs(o.to))) + ": a smaller step does not move it)");
+  if (up_to_range && *s.value > range)
+    blame(s, "<= " + format_number(range) + " (the whole range from " + format_number(o.from) + " to " +
+                 format_number(o.to) + ")");
+}
+
 }  // namespace
 
 void resolve_steps(const GivenStep& step, const GivenStep& min_step, const GivenStep& max_step,
@@ -35,6 +51,9 @@ void resolve_steps(const GivenStep& step, const GivenStep& min_step, const Given
   require_order(min_step, max_step);
   require_order(min_step, step);
   require_order(step, max_step);
+  require_in_range(step, options, true);
+  require_in_range(min_step, options, true);
+  require_in_range(max_step, options, false);
   const ContinuationOptions defaults;
   double s = step.value.value_or(defaults.step);
   if (!step.value) {

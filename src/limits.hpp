@@ -70,7 +70,9 @@ inline constexpr schema::IntRule kIpoptInteger =
 // option, enforced by gaitcycle as wall-clock seconds per Ipopt run (shooting_solver.cpp:
 // Ipopt 3.11 would count a kept application's from its first run).
 inline constexpr double kIpoptMaxCpuSeconds = 60.0;
-inline constexpr schema::RealRule kIpoptTimeLimit = above(0.0, "wall-clock seconds per Ipopt run");
+// Capped where the deadline (steady clock, int64 nanoseconds: 9.2e9 s from boot) still fits.
+inline constexpr schema::RealRule kIpoptTimeLimit = {
+    0.0, 1e9, true, false, "wall-clock seconds per solve; 1e9 s is 31 years, the clock holds 9.2e9 s"};
 
 // --- search ---------------------------------------------------------------------------
 // 64 starts find every single-swing gait of the sweep reference; a start costs ~5-10 ms.
