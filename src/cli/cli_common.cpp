@@ -56,4 +56,8 @@ Eigen::VectorXd initial_state(const Problem& problem, const std::optional<std::s
                      " numbers, the state just after heel strike)");
 }
 
+void require_plot_folder(const std::string& dir) {
+  if (dir.empty()) schema::reject("--plot", echo_text(dir), "a folder's path (made if missing), not empty");
+}
+
 }  // namespace gaitcycle::cli

@@ -32,4 +32,7 @@ Eigen::VectorXd parse_state(const std::string& text, int n, const std::string& f
 /// The initial state: `--state` if given, else the problem file's guess.state.
 Eigen::VectorXd initial_state(const Problem& problem, const std::optional<std::string>& state_flag);
 
+/// `--plot DIR` as given: InvalidInput if DIR is empty (the folder's checks follow).
+void require_plot_folder(const std::string& dir);
+
 }  // namespace gaitcycle::cli

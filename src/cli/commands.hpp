@@ -21,7 +21,7 @@ struct FindArgs {
   std::optional<unsigned> seed;    ///< unset: the problem file's (default 1)
   int cycle_steps = 1;             ///< find a period-K gait
   bool json = false;
-  std::string plot;  ///< --plot DIR: the gait's pictures
+  std::optional<std::string> plot;  ///< --plot DIR: the gait's pictures
 };
 int run_find(const FindArgs& args);
 
@@ -47,7 +47,7 @@ struct ContinueArgs {
   std::optional<int> cascade;       ///< follow period doublings up to this many steps per cycle
   std::optional<std::string> out;
   bool json = false;
-  std::string plot;  ///< --plot DIR: the branch pictures
+  std::optional<std::string> plot;  ///< --plot DIR: the branch pictures
 };
 int run_continue(const ContinueArgs& args);
 

@@ -19,7 +19,10 @@ int run_continue(const ContinueArgs& flags) {
   StopOnSignal stop_on_signal;
   // Checked before any work; meaningful only with --out.
   const OutputFormat format = flags.out ? check_output_path(*flags.out) : OutputFormat::kJson;
-  if (!flags.plot.empty()) prepare_plot_directory(flags.plot);
+  if (flags.plot) {
+    require_plot_folder(*flags.plot);
+    prepare_plot_directory(*flags.plot);
+  }
   Problem problem = load_problem_file(flags.problem, cli_registry(), parse_overrides(flags.sets));
   const std::string file = echo_path(problem.source);
   ContinueRequest request;
@@ -47,7 +50,7 @@ int run_continue(const ContinueArgs& flags) {
   const bool stopped = StopOnSignal::requested() || out.interrupted;
   nlohmann::ordered_json result = branches_json(problem, branches, options.parameter);
   if (stopped) result["interrupted"] = true;
-  if (!flags.plot.empty()) write_branch_pictures(result, problem.source, flags.plot);
+  if (flags.plot) write_branch_pictures(result, problem.source, *flags.plot);
   if (flags.out) {
     std::string content = format == OutputFormat::kJson ? result.dump(2) + "\n"
                                                          : branches_csv(problem, branches, options.parameter);

@@ -29,7 +29,7 @@ int report_gait(const Problem& problem, const FindOutcome& out, const FindArgs& 
   const Problem shown = shown_problem(problem, out);
   const FoundGait& gait = *out.gait;
   // Pictures first: a failure then prints nothing.
-  if (!args.plot.empty()) write_gait_pictures(drawn_gait(shown, gait, out.stability), args.plot);
+  if (args.plot) write_gait_pictures(drawn_gait(shown, gait, out.stability), *args.plot);
   if (args.json) {
     auto j = gait_json(shown, gait, out.stability);
     j.update(out.extra);
@@ -70,9 +70,13 @@ int run_find(const FindArgs& args) {
   Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
   const FindRequest request = request_of(args, problem);
   const std::string warm_start = prepare_find(problem, request);
-  if (!args.plot.empty()) {
+  if (args.all && args.state)
+    throw InvalidInput("--state = " + echo_text(*args.state) +
+                       ": --all searches the problem's region and starts from no state (drop one of them)");
+  if (args.plot) {
     if (args.all) throw InvalidInput("--plot draws one gait; --all lists several (drop one of them)");
-    prepare_plot_directory(args.plot);
+    require_plot_folder(*args.plot);
+    prepare_plot_directory(*args.plot);
   }
   // Ctrl-C ends a search with the gaits verified so far: --all lists them, marked.
   std::optional<StopOnSignal> stop_on_signal;
