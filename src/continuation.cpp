@@ -264,9 +264,14 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
     return result;
   };
-  auto record = [&](const Eigen::VectorXd& y) {
-    result.points.push_back(branch.point(y));
+  // A point as reported: with its feasibility when asked (a bifurcation's too).
+  auto reported = [&](const Eigen::VectorXd& y) {
+    BranchPoint b = branch.point(y);
+    if (options.assess_feasibility)
+      b.feasibility = assess_feasibility(*model, b.x, branch.params(b.parameter), b.period, integrator);
+    return b;
   };
+  auto record = [&](const Eigen::VectorXd& y) { result.points.push_back(reported(y)); };
 
   Eigen::VectorXd y(n + 1);
   y << guess, options.from;
@@ -297,7 +302,7 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
         tau, 0.0, s_end, [](double a, double b) { return std::abs(b - a) <= 1e-9; }, iterations);
     Eigen::VectorXd ys;
     if (!point_at(0.5 * (bracket.first + bracket.second), ys)) return false;
-    const BranchPoint b = branch.point(ys);
+    const BranchPoint b = reported(ys);
     if (!confirms(kind, b.multipliers)) return false;
     result.bifurcations.push_back({kind == 0   ? BifurcationType::kFold
                                    : kind == 1 ? BifurcationType::kPeriodDoubling

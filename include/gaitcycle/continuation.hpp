@@ -19,10 +19,12 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/feasibility.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/simulation.hpp"
@@ -50,6 +52,9 @@ struct ContinuationOptions {
   double tolerance = 1e-11;  ///< max |P(x) - x| at a branch point
   bool locate_bifurcations = true;  ///< locate folds, period doublings, Neimark-Sacker points
   int cycle_steps = 1;       ///< follow a period-k gait (k-step map)
+  /// Assess each point's feasibility (BranchPoint::feasibility) as it is found: a step
+  /// simulation per point, so a stop request (polled between points) also bounds it.
+  bool assess_feasibility = false;
   /// Wall-clock limit of one branch: past it the branch ends (ContinuationStatus::kTimeLimit)
   /// with the points computed. A shipped problem's branch takes well under a second.
   double max_seconds = 3600.0;
@@ -72,6 +77,8 @@ struct BranchPoint {
   Eigen::VectorXcd multipliers;        ///< of the k-step map on the section, by modulus
   double max_abs_multiplier = 0.0;     ///< largest |multiplier|
   bool stable = false;                 ///< every multiplier strictly inside the unit circle
+  /// Set when ContinuationOptions::assess_feasibility asked for it.
+  std::optional<Feasibility> feasibility;
 };
 
 /// Which multiplier crosses the unit circle.

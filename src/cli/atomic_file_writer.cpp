@@ -3,14 +3,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <utility>
 
 #include "echo.hpp"
 #include "output_path.hpp"
 #include "gaitcycle/errors.hpp"
+#include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
 namespace {
@@ -53,8 +56,8 @@ mode_t default_mode() {
 
 }  // namespace
 
-AtomicFileWriter::AtomicFileWriter(const std::string& path, const std::string& flag)
-    : path_(path), flag_(flag) {
+AtomicFileWriter::AtomicFileWriter(const std::string& path, const std::string& flag, StopRequest stop)
+    : path_(path), flag_(flag), stop_(std::move(stop)) {
   std::string pattern =
       folder_of(path) + "/." + name_of(path) + "." + std::to_string(::getpid()) + ".XXXXXX.tmp";
   const auto fail = [&](const std::string& why) {
@@ -96,8 +99,21 @@ void AtomicFileWriter::discard() noexcept {
   slot_ = -1;
 }
 
+void AtomicFileWriter::stop_if_asked() {
+  if (!stop_ || !stop_()) return;
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  discard();
+  throw Interrupted();
+}
+
 void AtomicFileWriter::write(const std::string& text) {
-  if (file_) std::fwrite(text.data(), 1, text.size(), file_);
+  constexpr std::size_t kPiece = 1 << 20;
+  stop_if_asked();
+  for (std::size_t at = 0; at < text.size(); at += kPiece) {
+    if (at) stop_if_asked();
+    if (file_) std::fwrite(text.data() + at, 1, std::min(kPiece, text.size() - at), file_);
+  }
 }
 
 void AtomicFileWriter::flush() {
@@ -106,6 +122,7 @@ void AtomicFileWriter::flush() {
 }
 
 void AtomicFileWriter::commit() {
+  stop_if_asked();
   const bool written = file_ && std::ferror(file_) == 0;
   const int error_before = errno;
   const bool closed = file_ && std::fclose(file_) == 0;
@@ -130,8 +147,9 @@ void AtomicFileWriter::discard_all_in_signal_handler() noexcept {
     if (slot_armed[i].load()) ::unlink(slot_names[i]);
 }
 
-void write_file_atomically(const std::string& path, const std::string& content, const std::string& flag) {
-  AtomicFileWriter file(path, flag);
+void write_file_atomically(const std::string& path, const std::string& content, const std::string& flag,
+                           StopRequest stop) {
+  AtomicFileWriter file(path, flag, std::move(stop));
   file.write(content);
   file.commit();
 }

@@ -45,7 +45,9 @@ int run_continue(const ContinueArgs& flags) {
     std::cerr << "gaitcycle continue: no gait: " << file << ": " << out.failure << "\n";
     return kExitNoGait;
   }
-  // Interrupted: the points finished are written whole, and marked.
+  // Interrupted: the points finished are written whole, and marked. A signal from here on
+  // leaves no file.
+  const StopRequest writing_stop = StopOnSignal::stop_request_for_writing();
   const std::vector<CascadeBranch>& branches = out.branches;
   const bool stopped = StopOnSignal::requested() || out.interrupted;
   nlohmann::ordered_json result = branches_json(problem, branches, options.parameter);
@@ -57,7 +59,7 @@ int run_continue(const ContinueArgs& flags) {
     if (stopped && format == OutputFormat::kCsv)
       content += std::string("# interrupted (") + StopOnSignal::signal_name() +
                  "): the branches above end where it stopped\n";
-    write_file_atomically(*flags.out, content);
+    write_file_atomically(*flags.out, content, "--out", writing_stop);
   }
   const int code = stopped ? StopOnSignal::exit_code() : kExitOk;
   if (flags.json) {

@@ -34,7 +34,8 @@ nlohmann::ordered_json point_json(const HybridModel& model, Eigen::VectorXd p, i
           {"eigenvalues", complex_pairs_json(b.multipliers)},
           {"max_abs_eigenvalue", b.max_abs_multiplier},
           {"stable", b.stable},
-          {"feasibility", feasibility_json(model, b.x, b.period, p, integrator)}};
+          {"feasibility", b.feasibility ? feasibility_json(*b.feasibility)
+                                        : feasibility_json(model, b.x, b.period, p, integrator)}};
 }
 
 }  // namespace
@@ -92,6 +93,9 @@ ContinueOutcome compute_continuation(const Problem& problem, const ContinueReque
                                      PreparedContinuation prepared, const StopRequest& should_stop) {
   ContinuationOptions& options = prepared.options;
   options.should_stop = should_stop;
+  // Each point's feasibility is part of its output: assessed as the point is found, so
+  // that a stop between points leaves nothing slow to do before writing.
+  options.assess_feasibility = true;
   ContinueOutcome out;
   // The start: a period-K gait near the guess at `from` (or the search's most stable).
   Eigen::VectorXd guess;

@@ -103,6 +103,8 @@ nlohmann::ordered_json feasibility_json(const HybridModel& model, const Eigen::V
   return to_json(assess_feasibility(model, x, p, period, integrator));
 }
 
+nlohmann::ordered_json feasibility_json(const Feasibility& feasibility) { return to_json(feasibility); }
+
 nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values) {
   nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
   for (Eigen::Index i = 0; i < values.size(); ++i)

@@ -20,6 +20,8 @@ nlohmann::ordered_json params_json(const Problem& problem);
 nlohmann::ordered_json feasibility_json(const HybridModel& model, const Eigen::VectorXd& x,
                                         double period, const Eigen::VectorXd& p,
                                         const IntegratorOptions& integrator);
+/// The same object for figures already assessed.
+nlohmann::ordered_json feasibility_json(const Feasibility& feasibility);
 nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values);
 
 nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& gait,

@@ -1,8 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
-#include <sstream>
+#include <string>
 
 #include "cli_common.hpp"
 #include "echo.hpp"
@@ -18,23 +19,57 @@
 namespace gaitcycle::cli {
 namespace {
 
-std::string trajectory_csv(const std::vector<std::string>& columns,
-                           const std::vector<std::vector<double>>& rows, const WalkResult& walk) {
-  std::ostringstream csv;
-  csv.precision(17);
-  for (std::size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << columns[c];
-  csv << "\n";
+void append_csv_number(std::string& out, double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  out += text;
+}
+
+// Row by row: the writer asks its StopRequest at every row (a signal while writing).
+void write_trajectory_csv(AtomicFileWriter& out, const std::vector<std::string>& columns,
+                          const std::vector<std::vector<double>>& rows, const WalkResult& walk) {
+  std::string text;
+  for (std::size_t c = 0; c < columns.size(); ++c) text += (c ? "," : "") + columns[c];
+  text += "\n";
+  out.write(text);
   for (const auto& row : rows) {  // a coordinate the phase lacks is empty
-    csv << row[0] << "," << static_cast<int>(row[1]) << "," << static_cast<int>(row[2]);
+    text.clear();
+    append_csv_number(text, row[0]);
+    text += "," + std::to_string(static_cast<int>(row[1])) + "," + std::to_string(static_cast<int>(row[2]));
     for (std::size_t c = 3; c < row.size(); ++c) {
-      csv << ",";
-      if (!std::isnan(row[c])) csv << row[c];
+      text += ",";
+      if (!std::isnan(row[c])) append_csv_number(text, row[c]);
     }
-    csv << "\n";
+    text += "\n";
+    out.write(text);
   }
   // Marked, so that an interrupted walk is never mistaken for a whole one.
-  if (walk.interrupted) csv << "# interrupted (" << StopOnSignal::signal_name() << "): " << walk.message << "\n";
-  return csv.str();
+  if (walk.interrupted)
+    out.write(std::string("# interrupted (") + StopOnSignal::signal_name() + "): " + walk.message + "\n");
+  out.commit();
+}
+
+// The summary with "trajectory": {"columns": [...], "rows": [[...], ...]} last, a row a line.
+void write_trajectory_json(AtomicFileWriter& out, const nlohmann::ordered_json& summary,
+                           const std::vector<std::string>& columns,
+                           const std::vector<std::vector<double>>& rows) {
+  std::string text = summary.dump(1);
+  text.erase(text.find_last_of('}'));  // reopened for the trajectory
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  text += ",\n \"trajectory\": {\n  \"columns\": " + nlohmann::ordered_json(columns).dump() + ",\n  \"rows\": [";
+  out.write(text);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    text = r ? ",\n   [" : "\n   [";
+    for (std::size_t c = 0; c < rows[r].size(); ++c) {  // a coordinate the phase lacks is null
+      if (c) text += ",";
+      const double v = rows[r][c];
+      text += std::isnan(v) ? std::string("null") : nlohmann::ordered_json(v).dump();
+    }
+    text += "]";
+    out.write(text);
+  }
+  out.write("\n  ]\n }\n}\n");
+  out.commit();
 }
 
 }  // namespace
@@ -70,19 +105,15 @@ int run_simulate(const SimulateArgs& args) {
   const WalkResult walk = simulate_walk(*problem.model, x0, problem.params, args.steps,
                                         problem.integrator, args.out ? &recorder : nullptr,
                                         StopOnSignal::stop_request());
+  // The steps taken are written whole; a signal from here on leaves no file.
+  const StopRequest writing_stop = StopOnSignal::stop_request_for_writing();
   const nlohmann::ordered_json summary = walk_json(problem, x0, walk);
-  if (args.out && format == OutputFormat::kJson) {
-    nlohmann::ordered_json file = summary;
-    nlohmann::ordered_json json_rows = nlohmann::ordered_json::array();
-    for (const auto& row : rows) {  // a coordinate the phase lacks is null
-      nlohmann::ordered_json r = nlohmann::ordered_json::array();
-      for (double v : row) r.push_back(std::isnan(v) ? nlohmann::ordered_json() : nlohmann::ordered_json(v));
-      json_rows.push_back(std::move(r));
-    }
-    file["trajectory"] = {{"columns", columns}, {"rows", json_rows}};
-    write_file_atomically(*args.out, file.dump(1) + "\n");
-  } else if (args.out) {
-    write_file_atomically(*args.out, trajectory_csv(columns, rows, walk));
+  if (args.out) {
+    AtomicFileWriter file(*args.out, "--out", writing_stop);
+    if (format == OutputFormat::kJson)
+      write_trajectory_json(file, summary, columns, rows);
+    else
+      write_trajectory_csv(file, columns, rows, walk);
   }
   if (args.json)
     std::cout << summary.dump(2) << "\n";

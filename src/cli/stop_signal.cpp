@@ -73,6 +73,10 @@ StopRequest StopOnSignal::stop_request() {
   return [] { return g_requested.load(std::memory_order_relaxed); };
 }
 
+StopRequest StopOnSignal::stop_request_for_writing() {
+  return g_requested.load() ? StopRequest() : stop_request();
+}
+
 int StopOnSignal::signal_number() { return g_signal; }
 
 const char* StopOnSignal::signal_name() {

@@ -29,6 +29,10 @@ class StopOnSignal {
   static const std::atomic<bool>& requested();
   /// The library's hook reading requested(): cheap and thread-safe.
   static StopRequest stop_request();
+  /// For writing a result (AtomicFileWriter): a signal from now on stops it, unless one
+  /// came already (the result is then the interrupted one, written whole; a second signal
+  /// ends the process).
+  static StopRequest stop_request_for_writing();
   /// The signal that asked (SIGINT or SIGTERM), 0 if none.
   static int signal_number();
   /// "SIGINT" or "SIGTERM" ("" if none asked).
