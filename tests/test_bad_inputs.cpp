@@ -278,6 +278,29 @@ const std::vector<BadInput>& cases() {
                           "ipopt guess_failed: the guess falls (its step does not complete)"));
     t.push_back(flag_case("FallingGuessNewton", "find {p} --state 0.2,0.4,-2,0 --solver newton", 1,
                           "newton guess_failed: the guess falls (its step does not complete)"));
+    // --- limits that hold, and flags that are not ignored (issue 21) ---------------------
+    // A deadline past the steady clock's int64 nanoseconds would wrap and stop every solve.
+    t.push_back(file_case("IpoptTimeBeyondTheClock", with_guess(R"("ipopt": {"max_cpu_time": 9.3e9})"), "find", 2,
+                          "ipopt.max_cpu_time = 9300000000: must be a number in (0, 1000000000]"));
+    // A step given alone moves the defaults around it; it must still be one that can be taken.
+    // (0.0078125 and 0.01171875 are binary fractions: their range 0.00390625 is exact.)
+    const std::string range = "continue {p} --param gamma --from 0.0078125 --to 0.01171875";
+    t.push_back(flag_case("StepBeyondTheRange", range + " --step 1e308", 2,
+                          "--step = 1e+308: must be <= 0.00390625 (the whole range from 0.0078125 to 0.01171875)"));
+    t.push_back(flag_case("MinStepBeyondTheRange", range + " --min-step 0.5", 2,
+                          "--min-step = 0.5: must be <= 0.00390625 (the whole range"));
+    t.push_back(flag_case("MaxStepBelowRounding", range + " --max-step 1e-300", 2,
+                          "--max-step = 1e-300: must be >= 4.163336342344337e-17 (16 ulp of gamma = 0.01171875"));
+    t.push_back(file_case("FileStepBelowRounding",
+                          with_guess(R"("continuation": {"param": "gamma", "from": 0.009, "to": 0.01, "step": 1e-300})"),
+                          "continue", 2, ": continuation.step = 1e-300: must be >= "));
+    t.push_back(flag_case("FindAllWithState", "find {p} --all --state 0.2,0.4,-0.2,-0.016", 2,
+                          "--state = \"0.2,0.4,-0.2,-0.016\": --all searches the problem's region and starts from "
+                          "no state"));
+    t.push_back(flag_case("FindEmptyPlotFolder", "find {p} --plot ''", 2,
+                          "--plot = \"\": must be a folder's path (made if missing), not empty"));
+    t.push_back(flag_case("ContinueEmptyPlotFolder", "continue {p} --param gamma --from 0.009 --to 0.0095 --plot ''", 2,
+                          "--plot = \"\": must be a folder's path (made if missing), not empty"));
     return t;
   }();
   return table;

@@ -103,6 +103,8 @@ TEST(Interrupts, ContinueKeepsItsPointsInAValidJsonFile) {
   EXPECT_TRUE(j["interrupted"].get<bool>());
   EXPECT_EQ(j["branches"][0]["status"], "interrupted");
   EXPECT_GT(j["branches"][0]["points"].size(), 1u);
+  // Each point's feasibility was assessed as it was found, not left for the writing.
+  for (const auto& point : j["branches"][0]["points"]) EXPECT_TRUE(point["feasibility"].is_object());
   EXPECT_NE(stdout_text.find("period-1 branch: interrupted: interrupted at gamma = "), std::string::npos)
       << stdout_text;
 }
@@ -141,6 +143,42 @@ TEST(Interrupts, SimulateWritesTheStepsTaken) {
   EXPECT_LT(j["steps_completed"].get<int>(), 100000);
   EXPECT_EQ(j["trajectory"]["rows"].back()[1].get<int>() + 1, j["steps_completed"].get<int>())
       << "the last row belongs to the last complete step";
+}
+
+// A signal once the result is being written (its temporary exists): the command stops
+// writing, leaves no file and no temporary, and exits 130; never a part of the file. Should
+// the writing finish before the signal lands, the file is whole, and the walk is made longer
+// for another try: the writer's check of the stop flag must show within a few.
+TEST(Interrupts, ASignalWhileWritingLeavesTheWholeFileOrNone) {
+  const std::string problem = write("dense_walk.json", R"({"model": "simplest",
+    "guess": {"state": [0.2, 0.4, -0.2, -0.016]}, "integrator": {"output_dt": 0.01}})");
+  const std::string out = temp_path("written.json");
+  const std::string name = out.substr(out.find_last_of('/') + 1);
+  const auto exists = [&] { return std::ifstream(out).good(); };
+  bool stopped_while_writing = false;
+  for (int steps = 100; steps <= 1600 && !stopped_while_writing; steps *= 2) {
+    std::remove(out.c_str());
+    CliProcess process({"simulate", problem, "--steps", std::to_string(steps), "--out", out},
+                       temp_path("stdout"), temp_path("stderr"));
+    ASSERT_TRUE(process.started());
+    // Until writing begins or is over (the bound only keeps a broken run from hanging).
+    for (int poll = 0; poll < 1000000 && temporaries_of(name) == 0 && !exists(); ++poll)
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    process.signal(SIGINT);
+    const int code = process.wait();
+    EXPECT_EQ(temporaries_of(name), 0) << steps << " steps";
+    if (code == 130) {
+      EXPECT_FALSE(exists()) << "interrupted while writing, yet a file was left (" << steps << " steps)";
+      stopped_while_writing = true;
+      continue;
+    }
+    ASSERT_EQ(code, 0) << steps << " steps";
+    const auto j = nlohmann::json::parse(slurp(out));
+    EXPECT_EQ(j["steps_completed"].get<int>(), steps);
+    EXPECT_FALSE(j.contains("interrupted"));
+  }
+  EXPECT_TRUE(stopped_while_writing) << "the signal never landed while the file was being written";
+  std::remove(out.c_str());
 }
 
 TEST(Interrupts, ASecondSignalEndsAtOnceAndLeavesNoTemporary) {
