@@ -7,7 +7,7 @@ import numpy as np
 
 from . import _gaitcycle as _core
 from ._gaitcycle import InvalidInput
-from ._problem import OPTION_SECTIONS, Problem, load_problem
+from ._problem import OPTION_SECTIONS, Problem, _echo, _real, load_problem
 from ._results import (Basin, Continuation, Gait, Search, SolverError, Step, Walk)
 
 __all__ = ["find", "find_all", "simulate", "simulate_step", "continue_", "basin"]
@@ -16,23 +16,42 @@ __all__ = ["find", "find_all", "simulate", "simulate_step", "continue_", "basin"
 def _problem(problem, options, what):
     """A Problem from a Problem, path or dict, with `options` (problem-file sections)."""
     p = problem if isinstance(problem, Problem) else load_problem(problem)
-    for name in options:
+    for name, value in options.items():
         if name not in OPTION_SECTIONS:
             raise TypeError(f"{what}() got an unexpected keyword argument {name!r} (options "
                             "are problem-file sections: " + ", ".join(OPTION_SECTIONS) + ")")
+        if not isinstance(value, Mapping) and name not in ("guess", "description"):
+            # None would remove the section (Problem.with_options), not keep it.
+            raise TypeError(f"{what}(): {name} = {_echo(value)}: must be a dict of the "
+                            f"problem file's {name!r} fields")
     return p.with_options(**options) if options else p
 
 
 def _vector(value, name):
+    """A 1-d float64 array of real numbers, refusing what a float conversion would change:
+    complex (the imaginary part), bools, strings, a masked array (the mask)."""
     if value is None:
         return None
+    if isinstance(value, np.ma.MaskedArray):
+        raise InvalidInput(f"{name} = {_echo(value)}: must be plain numbers, not a masked array "
+                           "(its mask would be ignored: fill or compress it first)")
+    if isinstance(value, (str, bytes)):
+        raise InvalidInput(f"{name} = {_echo(value)}: must be a 1-d sequence of numbers, not a string")
     try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInput(f"{name}: {value!r}: expected numbers") from None
+        a = np.asarray(value)
+    except (TypeError, ValueError, RecursionError):
+        raise InvalidInput(f"{name} = {_echo(value)}: must be a 1-d sequence of numbers") from None
     if a.ndim != 1:
-        raise InvalidInput(f"{name}: expected a 1-d sequence of numbers, got shape {a.shape}")
-    return a
+        raise InvalidInput(f"{name} = {_echo(value)}: must be a 1-d sequence of numbers, got "
+                           f"shape {a.shape}")
+    if a.dtype.kind == "O":  # e.g. Python ints beyond 64 bits, or Fractions
+        return np.array([_real(v, f"{name}[{i}]") for i, v in enumerate(a)], dtype=float)
+    kinds = {"b": "bools", "c": "complex numbers (the imaginary part would be lost)",
+             "U": "strings", "S": "bytes", "M": "dates", "m": "time spans", "V": "records"}
+    if a.dtype.kind not in "iuf":
+        raise InvalidInput(f"{name} = {_echo(value)}: must be real numbers, got "
+                           + kinds.get(a.dtype.kind, f"dtype {a.dtype}"))
+    return a.astype(float)
 
 
 def _integer(value, name):
@@ -54,16 +73,14 @@ def _integer(value, name):
 def _number(value, name):
     if value is None:
         return None
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a number, got {value!r}")
-    return float(value)
+    return _real(value, name)
 
 
-def _string(value, name):
-    if value is None:
+def _string(value, name, required=False):
+    if value is None and not required:
         return None
     if not isinstance(value, str):
-        raise TypeError(f"{name} must be a str, got {value!r}")
+        raise TypeError(f"{name} must be a str, got {_echo(value)}")
     return value
 
 
@@ -106,7 +123,7 @@ def find(problem, solver="ipopt", *, state=None, period=None, segments=None, war
     >>> g.period, g.stable, abs(g.section_multipliers)
     """
     p = _problem(problem, options, "find")
-    d = _core.find(p._core, _string(solver, "solver"), _vector(state, "state"),
+    d = _core.find(p._core, _string(solver, "solver", required=True), _vector(state, "state"),
                    _number(period, "period"), _integer(segments, "segments"),
                    _string(warm_start, "warm_start") or "", _integer(seed, "seed"),
                    _integer(cycle_steps, "cycle_steps"))
@@ -175,7 +192,7 @@ def simulate_step(problem, state=None, sensitivity="state", **options):
     """
     p = _problem(problem, options, "simulate_step")
     return Step(_core.simulate_step(p._core, _vector(state, "state"),
-                                    _string(sensitivity, "sensitivity")))
+                                    _string(sensitivity, "sensitivity", required=True)))
 
 
 def continue_(problem, param=None, start=None, stop=None, *, step=None, min_step=None,
@@ -266,7 +283,10 @@ def basin(problem, grid, *, fix=None, steps=30, tolerance=1e-6, threads=None,
         `basin --json`'s summary (with "out": None). Without a gait, ok is False.
     """
     p = _problem(problem, options, "basin")
-    fixes = [(_string(k, "fix NAME"), _number(v, "fix VALUE")) for k, v in (fix or {}).items()]
+    if fix is not None and not isinstance(fix, Mapping):
+        raise TypeError(f"fix = {_echo(fix)}: must be a dict {{NAME: VALUE}}")
+    fixes = [(_string(k, "fix NAME", required=True), _real(v, f"fix {k}"))
+             for k, v in (fix or {}).items()]
     d = _core.basin(p._core, _grid(grid), fixes, _integer(steps, "steps"),
                     _number(tolerance, "tolerance"), _integer(threads, "threads"))
     result = Basin(d, p)

@@ -18,12 +18,31 @@ OPTION_SECTIONS = ("description", "guess", "integrator", "newton", "shooting", "
                    "search", "ivp", "continuation")
 
 
+def _echo(value, limit=80):
+    """repr(value) bounded, as the CLI echoes a value (a huge or deeply nested one included)."""
+    try:
+        text = repr(value)
+    except RecursionError:
+        text = f"<{type(value).__name__} nested too deep>"
+    text = " ".join(text.split())  # one line (numpy's reprs wrap)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _real(value, name):
+    """A real number (not a bool) as a float; InvalidInput if no float holds it (10**400)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {_echo(value)}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise InvalidInput(f"{name} = {_echo(value)}: must be a finite number (a float holds at "
+                           "most 1.8e308)") from None
+
+
 def _overrides(params, what):
     out = {}
     for name, value in params.items():
-        if isinstance(value, bool) or not isinstance(value, numbers.Real):
-            raise TypeError(f"{what}: parameter {name} = {value!r}: expected a number")
-        out[str(name)] = float(value)
+        out[str(name)] = _real(value, f"{what}: parameter {name}")
     return out
 
 
@@ -54,7 +73,11 @@ def _json_default(value):
 
 
 def _dumps(document, source):
-    document = json.loads(json.dumps(document, default=_json_default))  # numpy -> plain
+    try:
+        document = json.loads(json.dumps(document, default=_json_default))  # numpy -> plain
+    except RecursionError:
+        raise InvalidInput(f"{source}: nested too deep for a problem (JSON values nest at "
+                           "most a few levels)") from None
     bad = _nonfinite_path(document)
     if bad:
         raise InvalidInput(f"{source}: '{bad}' is not a finite number (a problem holds "

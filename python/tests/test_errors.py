@@ -278,3 +278,59 @@ def test_argument_errors_raise_invalid_input(simplest, kwargs):
     keyword = next(iter(kwargs))
     with pytest.raises(gc.InvalidInput, match=keyword):
         gc.find(simplest, **kwargs)
+
+
+GUESS = [0.2, 0.4, -0.2, -0.016]
+
+
+def deep_list(depth):
+    value = [0.2]
+    for _ in range(depth):
+        value = [value]
+    return value
+
+
+# What a float conversion would change or drop is refused, naming the argument, in one
+# line, with no numpy warning on the way (warnings are errors here).
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("state, reason", [
+    (np.array(GUESS) + 1e-3j, "got complex numbers (the imaginary part would be lost)"),
+    (np.ma.masked_array(GUESS, [0, 1, 0, 0]), "not a masked array (its mask would be ignored"),
+    (np.array([str(v) for v in GUESS]), "got strings"),
+    ([str(v) for v in GUESS], "got strings"),
+    ([True, False, True, False], "got bools"),
+    ("0.2,0.4,-0.2,-0.016", "not a string"),
+    (deep_list(100000), "state = <list nested too deep>: must be a 1-d sequence of numbers"),
+    ([10**400, 0.4, -0.2, -0.016], "state[0] = 1000000"),
+])
+def test_states_that_are_not_real_numbers_are_invalid_input(simplest, state, reason):
+    with pytest.raises(gc.InvalidInput) as e:
+        gc.simulate(simplest, steps=1, state=state)
+    message = str(e.value)
+    assert message.startswith("state") and reason in message, message
+    assert "\n" not in message and len(message) < 400
+
+
+def test_numbers_no_float_holds_are_invalid_input(simplest):
+    with pytest.raises(gc.InvalidInput, match=r"^period = 1000000\d*\.\.\.: must be a finite number"):
+        gc.find(simplest, period=10**400)
+    with pytest.raises(gc.InvalidInput, match=r"parameter gamma = 1000000\d*\.\.\.: must be a finite number"):
+        gc.load_problem(simplest, gamma=10**400)
+    with pytest.raises(gc.InvalidInput, match=r"<dict>: nested too deep for a problem"):
+        gc.load_problem({"model": "simplest", "guess": {"state": deep_list(100000)}})
+
+
+def test_arguments_of_the_wrong_kind_are_type_errors_naming_them(simplest):
+    good = [("theta_st", 0.19, 0.21, 3), ("theta_st_dot", -0.21, -0.19, 3)]
+    cases = [
+        (lambda: gc.find(simplest, solver=None), "solver must be a str, got None"),
+        # None would remove the section (Problem.with_options), not keep it as it is.
+        (lambda: gc.simulate(simplest, steps=1, integrator=None),
+         "simulate(): integrator = None: must be a dict of the problem file's 'integrator' fields"),
+        (lambda: gc.basin(simplest, good, fix=[("phi_dot", 0.1)]),
+         "fix = [('phi_dot', 0.1)]: must be a dict {NAME: VALUE}"),
+    ]
+    for call, message in cases:
+        with pytest.raises(TypeError) as e:
+            call()
+        assert str(e.value) == message
