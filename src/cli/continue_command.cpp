@@ -19,7 +19,10 @@ int run_continue(const ContinueArgs& flags) {
   StopOnSignal stop_on_signal;
   // Checked before any work; meaningful only with --out.
   const OutputFormat format = flags.out ? check_output_path(*flags.out) : OutputFormat::kJson;
-  if (!flags.plot.empty()) prepare_plot_directory(flags.plot);
+  if (flags.plot) {
+    require_plot_folder(*flags.plot);
+    prepare_plot_directory(*flags.plot);
+  }
   Problem problem = load_problem_file(flags.problem, cli_registry(), parse_overrides(flags.sets));
   const std::string file = echo_path(problem.source);
   ContinueRequest request;
@@ -42,19 +45,21 @@ int run_continue(const ContinueArgs& flags) {
     std::cerr << "gaitcycle continue: no gait: " << file << ": " << out.failure << "\n";
     return kExitNoGait;
   }
-  // Interrupted: the points finished are written whole, and marked.
+  // Interrupted: the points finished are written whole, and marked. A signal from here on
+  // leaves no file.
+  const StopRequest writing_stop = StopOnSignal::stop_request_for_writing();
   const std::vector<CascadeBranch>& branches = out.branches;
   const bool stopped = StopOnSignal::requested() || out.interrupted;
   nlohmann::ordered_json result = branches_json(problem, branches, options.parameter);
   if (stopped) result["interrupted"] = true;
-  if (!flags.plot.empty()) write_branch_pictures(result, problem.source, flags.plot);
+  if (flags.plot) write_branch_pictures(result, problem.source, *flags.plot);
   if (flags.out) {
     std::string content = format == OutputFormat::kJson ? result.dump(2) + "\n"
                                                          : branches_csv(problem, branches, options.parameter);
     if (stopped && format == OutputFormat::kCsv)
       content += std::string("# interrupted (") + StopOnSignal::signal_name() +
                  "): the branches above end where it stopped\n";
-    write_file_atomically(*flags.out, content);
+    write_file_atomically(*flags.out, content, "--out", writing_stop);
   }
   const int code = stopped ? StopOnSignal::exit_code() : kExitOk;
   if (flags.json) {
