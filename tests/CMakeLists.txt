@@ -71,6 +71,12 @@ add_test(NAME docs
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/doc "${GAITCYCLE_DOXYGEN}")
 set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 300)
 
+# The README's pictures regenerate byte for byte (scripts/figures). Release only (label
+# figures): the pictures are gnuplot's, and the sanitizer build tests the code drawing them.
+add_test(NAME figures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:gaitcycle_cli>)
+set_tests_properties(figures PROPERTIES LABELS figures TIMEOUT 600)
+
 # Every public header compiles on its own, first in its translation unit: it includes what
 # it uses, and so also what it throws (errors.hpp). Built with the tests, so a header that
 # leans on an earlier include fails the build, and with it CI.

@@ -169,6 +169,30 @@ TEST_F(PlotInjection, EveryByteValueQuotesToOneLineThatGnuplotReadsBack) {
   EXPECT_FALSE(fs::exists(dir() + "/PWNED"));
 }
 
+// A long title is broken after its commas into lines that fit (issue 22: the kneed
+// walker's title ran past both edges), and gnuplot reads it back as those lines.
+TEST_F(PlotInjection, LongTitlesAreBrokenIntoLinesAfterCommas) {
+  std::string title = "walker down the slope: kneed";
+  for (int i = 0; i < 12; ++i) title += ", a" + std::to_string(i) + " = 0.375";
+  const std::string expression = cli::gp_title(title, 60);
+  write("title.gp", "print " + expression + "\n");
+  const std::string out = dir() + "/title.out";
+  ASSERT_EQ(std::system(("cd " + dir() + " && gnuplot title.gp >" + out + " 2>&1").c_str()), 0) << slurp(out);
+  const std::string printed = slurp(out);
+  std::string joined;
+  std::size_t longest = 0;
+  for (std::size_t a = 0; a < printed.size();) {
+    const std::size_t b = printed.find('\n', a);
+    longest = std::max(longest, b - a);
+    joined += printed.substr(a, b - a);
+    a = b + 1;
+  }
+  EXPECT_EQ(joined, title) << "the lines are the title, broken only where a comma was";
+  EXPECT_GE(lines(printed), 3) << printed;
+  EXPECT_LE(longest, 60u + 14u) << "at most a piece (', aN = 0.375') past the width";
+  EXPECT_EQ(cli::gp_title("short, title", 60), "'short, title'");
+}
+
 // Issue 21's vectors: a newline in a `continue` JSON's model, parameter, state name or
 // parameter key, given to plot branch or plot multipliers.
 TEST_F(PlotInjection, ContinueJsonNamesMustBeTheModelsOwn) {

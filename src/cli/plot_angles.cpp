@@ -50,7 +50,7 @@ Picture angles_picture(const DrawnGait& gait, int steps, const PictureFiles& fil
     << "set lmargin at screen 0.1\nset rmargin at screen 0.78  # the panels' axes line up\n"
     << "set autoscale xfix\n"
     << "set multiplot layout 2,1 title "
-    << gp_quote("gait over " + std::to_string(steps) + (steps == 1 ? " step: " : " steps: ") +
+    << gp_title("gait over " + std::to_string(steps) + (steps == 1 ? " step: " : " steps: ") +
                 gait.title + " (" + gait_summary(gait) + ")" + fall_note(trace, steps))
     << " font ',14'\n"
     << "set xlabel " << gp_quote(std::string("time t ") + kTimeUnit) << "\n"

@@ -199,7 +199,7 @@ Picture branch_picture(const BranchFile& f, const PictureFiles& files) {
     << "set key at screen 0.805,0.9 left top vertical Left reverse nobox\n"
     << "set multiplot layout " << rows << ",2 margins 0.08,0.79," << 0.25 / rows
     << "," << 1 - 0.25 / rows << " spacing 0.09,0.08 title "
-    << gp_quote("branches: " + branch_title(f) + " (stable solid, unstable dashed)") << " font ',14'\n";
+    << gp_title("branches: " + branch_title(f) + " (stable solid, unstable dashed)", 140) << " font ',14'\n";
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const bool multipliers = i + 1 == panels.size();
     if (multipliers)  // on a log scale, with the stability boundary |mu| = 1

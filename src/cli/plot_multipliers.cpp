@@ -49,7 +49,7 @@ Picture gait_multipliers_picture(const DrawnGait& gait, const PictureFiles& file
   std::snprintf(summary, sizeof summary, "%s, max |μ| = %.4g", gait.stable ? "stable" : "unstable", max_abs);
   std::ostringstream s;
   s << script_head(files, "multipliers in the complex plane", 900, 920)
-    << "set title " << gp_quote("multipliers on the section: " + gait.title + " (" + summary + ")")
+    << "set title " << gp_title("multipliers on the section: " + gait.title + " (" + summary + ")")
     << "\n"
     << complex_axes() << square_axes(max_abs)
     << plot_command({kUnitCircle,
@@ -103,7 +103,7 @@ Picture branch_multipliers_picture(const BranchFile& f, const PictureFiles& file
   }
   std::ostringstream s;
   s << script_head(files, "multipliers along the branches", 1000, 920)
-    << "set title " << gp_quote("multipliers along the branches: " + branch_title(f) + beyond) << "\n"
+    << "set title " << gp_title("multipliers along the branches: " + branch_title(f) + beyond) << "\n"
     << complex_axes() << square_axes(std::min(max_abs, kFrame))
     << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
     << "set autoscale cbfix\n" << range_command("cb", lo, hi)

@@ -23,7 +23,7 @@ Picture phase_picture(const DrawnGait& gait, int steps, const PictureFiles& file
   std::ostringstream s;
   s << script_head(files, "limit cycles in the phase plane", 1000, 750)
     << "set title "
-    << gp_quote("limit cycle in the phase plane: " + gait.title + " (" + gait_summary(gait) + ", " +
+    << gp_title("limit cycle in the phase plane: " + gait.title + " (" + gait_summary(gait) + ", " +
                 std::to_string(steps) + (steps == 1 ? " step)" : " steps)") + fall_note(trace, steps))
     << "\n"
     << "set xlabel " << gp_quote(std::string("angle ") + kAngleUnit) << "\n"

@@ -81,6 +81,27 @@ std::string gp_quote(const std::string& text) {
   return q + "'";
 }
 
+std::string gp_title(const std::string& text, std::size_t width) {
+  // Characters as shown: UTF-8 continuation bytes take no room.
+  const auto shown = [](const std::string& s) {
+    std::size_t n = 0;
+    for (char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    return n;
+  };
+  std::vector<std::string> lines(1);
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t comma = text.find(", ", start);
+    const std::size_t end = comma == std::string::npos ? text.size() : comma + 2;
+    const std::string piece = text.substr(start, end - start);
+    if (!lines.back().empty() && shown(lines.back()) + shown(piece) > width) lines.emplace_back();
+    lines.back() += piece;
+    start = end;
+  }
+  std::string expression;
+  for (std::size_t i = 0; i < lines.size(); ++i) expression += (i ? ".\"\\n\"." : "") + gp_quote(lines[i]);
+  return expression;
+}
+
 std::string enhanced_literal(const std::string& text) {
   std::string out;
   for (char c : text) {

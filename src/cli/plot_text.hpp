@@ -31,6 +31,11 @@ std::string gp_safe_text(const std::string& text);
 /// special (gnuplot expands backquotes and macros only outside single quotes).
 std::string gp_quote(const std::string& text);
 
+/// A picture's title as a gnuplot string expression: gp_quote'd lines of at most about
+/// `width` characters, broken after ", " and joined by "\n" (a long model's parameters would
+/// run past the picture's edges on one line).
+std::string gp_title(const std::string& text, std::size_t width = 110);
+
 /// Whether `text` is printable UTF-8: no control byte, no invalid sequence.
 bool is_printable_utf8(const std::string& text);
 

@@ -124,7 +124,7 @@ Picture walk_picture(const DrawnGait& gait, int steps, const PictureFiles& files
     s << "do for [i = 1:poses] {\n"
       // The pose's time; stats would skip values outside the plot's ranges without [*:*].
       << "stats [*:*][*:*] datafile index i using 4 nooutput\n"
-      << "set title sprintf(" << gp_quote(percent_escaped(title) + ", t = %.2f") << ", STATS_min)\n"
+      << "set title sprintf(" << gp_title(percent_escaped(title) + ", t = %.2f") << ", STATS_min)\n"
       << plot_command(clauses) << "}\n";
   } else {
     clauses.push_back("for [i = 1:poses] datafile index i using 1:2:4 with lines lw 2.5 lc palette notitle");
@@ -132,7 +132,7 @@ Picture walk_picture(const DrawnGait& gait, int steps, const PictureFiles& files
                       "lc palette notitle");
     clauses.push_back("keyentry with lines lw 2.5 lc rgb '#08306b' title 'legs and feet'");
     clauses.push_back("keyentry with points pt 7 ps 1.6 lc rgb '#08306b' title 'hip'");
-    s << "set title " << gp_quote(title) << "\n"
+    s << "set title " << gp_title(title) << "\n"
       << "set palette defined (0 '#9ecae1', 1 '#08306b')\n"
       << "set cblabel " << gp_quote(std::string("time t ") + kTimeUnit) << "\n"
       << plot_command(clauses);
