@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
@@ -152,9 +153,10 @@ BasinPoint classify_walk(const HybridModel& model, const Eigen::VectorXd& x0,
   return point;
 }
 
-BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
-                       const Eigen::VectorXd& fixed_point, const BasinSpec& spec,
-                       const IntegratorOptions& integrator, const BasinRunOptions& options) {
+BasinRun stream_basin(const HybridModel& model, const Eigen::VectorXd& p,
+                      const Eigen::VectorXd& fixed_point, const BasinSpec& spec,
+                      const IntegratorOptions& integrator, const BasinRunOptions& options,
+                      const BasinSink& sink) {
   const ModelInfo& info = model.info();
   check_dimensions(model, fixed_point, p, "fixed point");
   spec.validate(info);
@@ -163,30 +165,54 @@ BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
   if (options.threads < 1)
     throw InvalidInput("basin threads = " + std::to_string(options.threads) +
                        ": accepted: an integer >= 1");
+  if (options.block_points < 1)
+    throw InvalidInput("basin block_points = " + std::to_string(options.block_points) +
+                       ": accepted: an integer >= 1");
 
   BasinRun run;
   run.part_size = options.shard.size(spec.point_count());
-  run.points.resize(run.part_size);
-  // One flag per point, each written by the one thread that computes it; read after join.
-  std::vector<char> finished(run.part_size, 0);
+  run.counts.assign(kBasinOutcomeCount, 0);
+  run.points_held = std::min(options.block_points, run.part_size);
+  std::vector<BasinPoint> block(run.points_held);
+  // One flag per point of the block, each written by the one thread that computes it;
+  // read after the join.
+  std::vector<char> finished(run.points_held);
   const auto start = std::chrono::steady_clock::now();
-  detail::run_work_items(run.part_size, options.threads, options.should_stop, [&](long k) {
-    Eigen::VectorXd x0(info.state_dim());
-    BasinPoint& point = run.points[k];
-    if (basin_start_state(model, p, fixed_point, spec, options.shard.point(k), x0)) {
-      point = classify_walk(model, x0, p, fixed_point, spec.steps, spec.tolerance, integrator);
-    } else {
-      point.outcome = BasinOutcome::kOffSection;
-      point.steps = 0;
-      point.distance = std::numeric_limits<double>::quiet_NaN();
-    }
-    finished[k] = 1;
-    if (options.points_done) options.points_done->fetch_add(1, std::memory_order_relaxed);
-  });
+  for (long first = 0; first < run.part_size && !run.interrupted; first += run.points_held) {
+    const long size = std::min(run.points_held, run.part_size - first);
+    std::fill(finished.begin(), finished.end(), 0);
+    detail::run_work_items(size, options.threads, options.should_stop, [&](long j) {
+      Eigen::VectorXd x0(info.state_dim());
+      BasinPoint& point = block[j];
+      if (basin_start_state(model, p, fixed_point, spec, options.shard.point(first + j), x0)) {
+        point = classify_walk(model, x0, p, fixed_point, spec.steps, spec.tolerance, integrator);
+      } else {
+        point.outcome = BasinOutcome::kOffSection;
+        point.steps = 0;
+        point.distance = std::numeric_limits<double>::quiet_NaN();
+      }
+      finished[j] = 1;
+      if (options.points_done) options.points_done->fetch_add(1, std::memory_order_relaxed);
+    });
+    const long prefix = std::find(finished.begin(), finished.begin() + size, 0) - finished.begin();
+    run.interrupted = prefix < size;
+    for (long j = 0; j < prefix; ++j) ++run.counts[static_cast<int>(block[j].outcome)];
+    if (prefix > 0) sink(first, block.data(), prefix);
+    run.computed += prefix;
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const long prefix = std::find(finished.begin(), finished.end(), 0) - finished.begin();
-  run.interrupted = prefix < run.part_size;
-  run.points.resize(prefix);
+  return run;
+}
+
+BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
+                       const Eigen::VectorXd& fixed_point, const BasinSpec& spec,
+                       const IntegratorOptions& integrator, const BasinRunOptions& options) {
+  std::vector<BasinPoint> points;
+  BasinRun run = stream_basin(model, p, fixed_point, spec, integrator, options,
+                              [&](long, const BasinPoint* block, long count) {
+                                points.insert(points.end(), block, block + count);
+                              });
+  run.points = std::move(points);
   return run;
 }
 

@@ -216,6 +216,85 @@ TEST(Basin, StopKeepsTheFinishedPrefix) {
   EXPECT_TRUE(none.points.empty());
 }
 
+TEST(Basin, StreamsBlocksInGridOrderWithTheSameBits) {
+  const BasinSpec spec = simplest_slice(12, 10);
+  const BasinRun whole = run_slice(spec, 1);
+  BasinRunOptions options;
+  options.threads = 2;
+  options.block_points = 7;  // 120 points: 17 full blocks and one of 1
+  std::vector<BasinPoint> streamed;
+  long calls = 0;
+  const BasinRun run = stream_basin(
+      *gait().model, gait().p, gait().x, spec, IntegratorOptions{}, options,
+      [&](long first, const BasinPoint* points, long count) {
+        EXPECT_EQ(first, static_cast<long>(streamed.size()));  // each call goes on from the last
+        EXPECT_GE(count, 1);
+        EXPECT_LE(count, 7);
+        streamed.insert(streamed.end(), points, points + count);
+        ++calls;
+      });
+  EXPECT_FALSE(run.interrupted);
+  EXPECT_TRUE(run.points.empty());
+  EXPECT_EQ(run.computed, 120);
+  EXPECT_EQ(run.points_held, 7);
+  EXPECT_EQ(calls, 18);
+  ASSERT_EQ(streamed.size(), whole.points.size());
+  for (std::size_t k = 0; k < streamed.size(); ++k)
+    EXPECT_TRUE(same_bits(streamed[k], whole.points[k])) << k;
+  EXPECT_EQ(run.counts, count_outcomes(whole.points));
+  EXPECT_EQ(whole.counts, count_outcomes(whole.points));
+  EXPECT_EQ(whole.computed, 120);
+}
+
+// The largest grid (10^4 x 10^4 = 10^8 points) holds one block, and a stop ends it within
+// the point in flight: the same path as `basin` answering SIGINT (BasinCli.*Largest*).
+TEST(Basin, StopOnTheLargestGridEndsWithinThePointInFlight) {
+  const BasinSpec spec = simplest_slice(BasinAxis::kMaxCount, BasinAxis::kMaxCount);
+  constexpr long kStopAt = 100;
+  for (const int threads : {1, 2}) {
+    std::atomic<long> done{0};
+    BasinRunOptions options;
+    options.threads = threads;
+    options.points_done = &done;
+    options.should_stop = [&done] { return done.load() >= kStopAt; };
+    std::vector<BasinPoint> streamed;
+    const BasinRun run = stream_basin(*gait().model, gait().p, gait().x, spec, IntegratorOptions{},
+                                      options, [&](long, const BasinPoint* points, long count) {
+                                        streamed.insert(streamed.end(), points, points + count);
+                                      });
+    EXPECT_TRUE(run.interrupted);
+    EXPECT_EQ(run.part_size, 100000000L);
+    EXPECT_EQ(run.points_held, BasinRunOptions{}.block_points);  // not the grid's 10^8
+    // Every worker starts a point only while done < kStopAt, so at most one point per
+    // thread is in flight when the stop comes; one thread stops exactly there.
+    EXPECT_LE(done.load(), kStopAt + threads - 1) << threads;
+    EXPECT_LE(run.computed, done.load());
+    if (threads == 1) EXPECT_EQ(run.computed, kStopAt);
+    ASSERT_EQ(static_cast<long>(streamed.size()), run.computed);
+    for (long k = 0; k < run.computed; k += 9) {  // the grid's first points, in order
+      Eigen::VectorXd x0;
+      ASSERT_TRUE(basin_start_state(*gait().model, gait().p, gait().x, spec, k, x0));
+      const BasinPoint direct = classify_walk(*gait().model, x0, gait().p, gait().x, spec.steps,
+                                              spec.tolerance, IntegratorOptions{});
+      EXPECT_TRUE(same_bits(streamed[k], direct)) << k;
+    }
+  }
+}
+
+TEST(Basin, BlockSizeIsChecked) {
+  BasinRunOptions options;
+  options.block_points = 0;
+  try {
+    stream_basin(*gait().model, gait().p, gait().x, simplest_slice(3, 3), IntegratorOptions{},
+                 options, [](long, const BasinPoint*, long) {});
+    ADD_FAILURE() << "block_points 0 accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("basin block_points = 0: accepted: an integer >= 1"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Basin, SpecValidationNamesTheProblem) {
   const ModelInfo& info = gait().model->info();
   auto message = [&](const BasinSpec& spec) -> std::string {

@@ -1,8 +1,11 @@
 // The basin on the command line: the CSV file and the summary, shards merged byte for byte
 // into the single run's file, the merge's refusals, one-line errors for bad flags, and
-// SIGINT / SIGTERM leaving the finished prefix with exit 130 / 143.
+// SIGINT / SIGTERM leaving the finished prefix with exit 130 / 143, streamed from the first
+// block on (also for the largest grid, in the memory of a block).
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -205,32 +208,74 @@ pid_t spawn_cli(const std::vector<std::string>& args, const std::string& out, co
   return pid;
 }
 
-// A grid too large to finish in the test (500 x 500: seconds), stopped by `signal` after
-// a second; the file must be the grid's first rows, then the interrupted line.
-void check_interrupt(int signal, int expected_code) {
+// The temporary `basin` streams FILE's rows into (atomic_file_writer.hpp:
+// ".NAME.PID.XXXXXX.tmp" beside FILE), "" while there is none.
+std::string temporary_of(const std::string& path, pid_t pid) {
+  const std::size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  const std::string prefix = "." + path.substr(slash + 1) + "." + std::to_string(pid) + ".";
+  std::string found;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* entry = readdir(d))
+      if (std::string(entry->d_name).rfind(prefix, 0) == 0) found = dir + "/" + entry->d_name;
+    closedir(d);
+  }
+  return found;
+}
+
+// Waits until the run has streamed its first complete row into the temporary: the signal
+// then comes in the middle of the grid, whatever the machine's load. False if the process
+// ended first or nothing came within a generous minute (then the rows are not streamed).
+bool wait_for_first_row(const std::string& csv, pid_t pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, nullptr, WNOHANG) != 0) return false;
+    const std::string text = slurp(temporary_of(csv, pid));
+    const std::size_t columns = text.find(kColumns + "\n");
+    if (columns != std::string::npos &&
+        text.find('\n', columns + kColumns.size() + 1) != std::string::npos)
+      return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+// A grid of side x side points, too large to finish in the test, stopped by `signal` once
+// its first row is in the temporary; the file must be the grid's first rows, then the
+// interrupted line, and the process's memory must not grow with the grid.
+void check_interrupt(int signal, int expected_code, int side) {
   const std::string csv = temp_path("interrupted.csv"), out = temp_path("out"), err = temp_path("err");
-  const pid_t pid = spawn_cli({"basin", problem("simplest.json"), "--grid", "theta_st=0.15:0.25:500",
-                               "--grid", "theta_st_dot=-0.30:-0.10:500", "--threads", "2",
+  const std::string n = std::to_string(side);
+  const long points = static_cast<long>(side) * side;
+  const pid_t pid = spawn_cli({"basin", problem("simplest.json"), "--grid", "theta_st=0.15:0.25:" + n,
+                               "--grid", "theta_st_dot=-0.30:-0.10:" + n, "--threads", "2",
                                "--out", csv},
                               out, err);
   ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // the gait takes ~10 ms, the grid seconds
-  kill(pid, signal);
+  const bool streaming = wait_for_first_row(csv, pid);
+  kill(pid, streaming ? signal : SIGKILL);
   int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  rusage usage{};
+  ASSERT_EQ(wait4(pid, &status, 0, &usage), pid);
+  ASSERT_TRUE(streaming) << "no row in the temporary before the run ended: " << slurp(err);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), expected_code) << slurp(err);
+  // Rows are streamed a block (2^14 points, 256 KiB) at a time: the process stays near
+  // its own ~10 MB, where results held for the whole grid would take 16 bytes a point
+  // (1.6 GB for 10^8).
+  EXPECT_LT(usage.ru_maxrss, 128L * 1024) << "peak RSS (KiB) of a " << n << " x " << n << " basin";
   const std::vector<std::string> lines = file_lines(csv);
-  const std::size_t row = first_row(lines, 250000);
+  const std::size_t row = first_row(lines, points);
   ASSERT_GE(lines.size(), row + 1);
   const long rows = static_cast<long>(lines.size() - row) - 1;
   EXPECT_GT(rows, 0);
-  EXPECT_LT(rows, 250000);
-  EXPECT_EQ(lines.back(), "# interrupted: " + std::to_string(rows) + " of 250000 points");
-  const BasinAxis first{0, 0.15, 0.25, 500}, second{2, -0.30, -0.10, 500};
+  EXPECT_LT(rows, points);
+  EXPECT_EQ(lines.back(), "# interrupted: " + std::to_string(rows) + " of " +
+                              std::to_string(points) + " points");
+  const BasinAxis first{0, 0.15, 0.25, side}, second{2, -0.30, -0.10, side};
   for (long k = 0; k < rows; k += std::max(1L, rows / 50)) {  // rows in grid order
     char expected[64];
-    std::snprintf(expected, sizeof expected, "%.17g,%.17g,", first.value(k % 500), second.value(k / 500));
+    std::snprintf(expected, sizeof expected, "%.17g,%.17g,", first.value(k % side), second.value(k / side));
     EXPECT_EQ(lines[row + k].rfind(expected, 0), 0u) << k << ": " << lines[row + k];
   }
   EXPECT_NE(slurp(err).find("interrupted: wrote the first " + std::to_string(rows)), std::string::npos)
@@ -239,9 +284,15 @@ void check_interrupt(int signal, int expected_code) {
   for (const std::string& path : {csv, out, err}) std::remove(path.c_str());
 }
 
-TEST(BasinCli, InterruptKeepsTheFinishedRowsAndExits130) { check_interrupt(SIGINT, 130); }
+TEST(BasinCli, InterruptKeepsTheFinishedRowsAndExits130) { check_interrupt(SIGINT, 130, 500); }
 
-TEST(BasinCli, TerminateKeepsTheFinishedRowsAndExits143) { check_interrupt(SIGTERM, 143); }
+TEST(BasinCli, TerminateKeepsTheFinishedRowsAndExits143) { check_interrupt(SIGTERM, 143, 500); }
+
+// Each axis at its limit, 10^8 points: rows from the first block on, a prompt stop, and
+// memory of a block, not of the grid.
+TEST(BasinCli, InterruptOfTheLargestGridKeepsItsFirstRows) {
+  check_interrupt(SIGINT, 130, BasinAxis::kMaxCount);
+}
 
 }  // namespace
 }  // namespace gaitcycle::testing

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -31,8 +32,8 @@ struct BasinAxis {
   double lo = 0.0;     ///< first value
   double hi = 1.0;     ///< last value (exactly, for count > 1)
   int count = 1;       ///< number of values, in [1, kMaxCount]
-  /// Most values per axis: an unsharded 10^4 x 10^4 grid holds 10^8 results of 16 bytes,
-  /// 1.6 GB, in memory until it is written.
+  /// Most values per axis: a 10^4 x 10^4 grid is 10^8 points, streamed a block at a time
+  /// (stream_basin), so its size bounds the run's time, not its memory.
   static constexpr int kMaxCount = 10000;
   /// The i-th value, i in [0, count).
   double value(int i) const;
@@ -121,10 +122,14 @@ struct BasinShard {
   void validate() const;
 };
 
-/// How compute_basin runs.
+/// How compute_basin and stream_basin run.
 struct BasinRunOptions {
   int threads = 1;    ///< worker threads (the calling thread is one of them), >= 1
   BasinShard shard;   ///< which part of the grid
+  /// Points computed between two hand-overs to the sink, >= 1: the results held in memory
+  /// at once. 2^14 points (256 KiB) keep 1024 threads busy with 16 points each, and the
+  /// idle tail of a block (the last chunk in flight) below 1% of its time.
+  long block_points = 1 << 14;
   /// Polled by every worker before each point; once it returns true no worker starts
   /// another point (BasinRun::interrupted). Called from several threads at once: it must
   /// be thread-safe, e.g. reading a `std::atomic<bool>` a signal handler sets (stop.hpp).
@@ -133,18 +138,37 @@ struct BasinRunOptions {
   std::atomic<long>* points_done = nullptr;
 };
 
-/// The result of compute_basin.
+/// The result of compute_basin and stream_basin.
 struct BasinRun {
-  /// The part's points in grid order: all of them, or after a stop the contiguous prefix
-  /// of finished ones (later finished points are dropped, so the file is always a prefix).
+  /// compute_basin: the part's points in grid order, all of them or after a stop the
+  /// contiguous prefix of finished ones (later finished points are dropped, so a file is
+  /// always a prefix). stream_basin: empty (the points went to the sink).
   std::vector<BasinPoint> points;
+  long computed = 0;         ///< points in the prefix (handed to the sink)
+  std::vector<long> counts;  ///< of those, per outcome (indexed by BasinOutcome)
   long part_size = 0;        ///< points in the part (BasinShard::size of the grid)
+  /// Most results held in memory at once: min(block_points, part_size), whatever the grid.
+  long points_held = 0;
   bool interrupted = false;  ///< stopped before every point was finished
   double seconds = 0.0;      ///< wall time of the grid
 };
 
-/// Classifies every point of the part on `options.threads` threads sharing one model.
-/// Throws InvalidInput for an invalid spec, shard, thread count or integrator options.
+/// Receives `count` finished points of the part, in grid order: part indices
+/// [first, first + count), each call starting where the previous one ended.
+using BasinSink = std::function<void(long first, const BasinPoint* points, long count)>;
+
+/// Classifies every point of the part on `options.threads` threads sharing one model, a
+/// block of BasinRunOptions::block_points at a time, and hands each block's finished
+/// prefix to `sink` (on the calling thread) before starting the next: memory is O(block),
+/// not O(grid). After a stop the sink has received the contiguous prefix of finished
+/// points. Throws InvalidInput for an invalid spec, shard, thread count, block size or
+/// integrator options; an exception from `sink` ends the run and propagates.
+BasinRun stream_basin(const HybridModel& model, const Eigen::VectorXd& p,
+                      const Eigen::VectorXd& fixed_point, const BasinSpec& spec,
+                      const IntegratorOptions& integrator, const BasinRunOptions& options,
+                      const BasinSink& sink);
+
+/// stream_basin collecting the points into BasinRun::points (O(grid) memory).
 BasinRun compute_basin(const HybridModel& model, const Eigen::VectorXd& p,
                        const Eigen::VectorXd& fixed_point, const BasinSpec& spec,
                        const IntegratorOptions& integrator, const BasinRunOptions& options);

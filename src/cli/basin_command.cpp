@@ -102,21 +102,31 @@ void print_summary(std::ostream& out, const nlohmann::ordered_json& s) {
   out << line << "wrote " << s["out"].get<std::string>() << "\n";
 }
 
-// The rows of the run's points (the part's, in grid order), in pieces.
-void write_rows(AtomicFileWriter& file, const BasinSpec& spec, const BasinShard& shard,
-                const BasinRun& run) {
-  constexpr std::size_t kPiece = 1 << 16;  // bytes: about a thousand rows per write
-  std::string text;
-  text.reserve(kPiece + 256);
-  for (long k = 0; k < static_cast<long>(run.points.size()); ++k) {
-    append_row(text, spec, shard.point(k), run.points[k]);
-    if (text.size() >= kPiece) {
-      file.write(text);
-      text.clear();
+// Rows as stream_basin hands them over, written in pieces of about a thousand rows.
+class RowWriter {
+ public:
+  RowWriter(AtomicFileWriter& file, const BasinSpec& spec, const BasinShard& shard)
+      : file_(file), spec_(spec), shard_(shard) {
+    text_.reserve(kPiece + 256);
+  }
+  void add(long first, const BasinPoint* points, long count) {
+    for (long j = 0; j < count; ++j) {
+      append_row(text_, spec_, shard_.point(first + j), points[j]);
+      if (text_.size() >= kPiece) flush();
     }
   }
-  file.write(text);
-}
+  void flush() {
+    file_.write(text_);
+    text_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kPiece = 1 << 16;  // bytes
+  AtomicFileWriter& file_;
+  const BasinSpec& spec_;
+  const BasinShard& shard_;
+  std::string text_;
+};
 
 }  // namespace
 
@@ -146,19 +156,21 @@ int run_basin(const BasinArgs& args) {
   options.shard = flags.shard;
   options.should_stop = StopOnSignal::stop_request();
   options.points_done = &done;
+  file.write(basin_description(problem, flags.spec, gait->x));
+  if (!args.shard.empty()) file.write(shard_line(flags.shard));
+  file.write(column_line(info, flags.spec));
+  RowWriter rows(file, flags.spec, flags.shard);
   BasinRun run;
   {
     ProgressReporter progress("basin", done, flags.shard.size(flags.spec.point_count()),
                               ProgressReporter::style_for_stderr(args.quiet));
-    run = compute_basin(*problem.model, problem.params, gait->x, flags.spec, problem.integrator,
-                        options);
+    run = stream_basin(*problem.model, problem.params, gait->x, flags.spec, problem.integrator,
+                       options, [&](long first, const BasinPoint* points, long count) {
+                         rows.add(first, points, count);
+                       });
   }
-
-  file.write(basin_description(problem, flags.spec, gait->x));
-  if (!args.shard.empty()) file.write(shard_line(flags.shard));
-  file.write(column_line(info, flags.spec));
-  write_rows(file, flags.spec, flags.shard, run);
-  if (run.interrupted) file.write(interrupted_line(static_cast<long>(run.points.size()), run.part_size));
+  rows.flush();
+  if (run.interrupted) file.write(interrupted_line(run.computed, run.part_size));
   file.commit();
 
   const auto summary = basin_summary_json(problem, flags.spec, flags.shard, flags.threads, *gait,
@@ -168,7 +180,7 @@ int run_basin(const BasinArgs& args) {
   else
     print_summary(std::cout, summary);
   if (run.interrupted) {
-    std::cerr << "gaitcycle basin: interrupted: wrote the first " << run.points.size() << " of "
+    std::cerr << "gaitcycle basin: interrupted: wrote the first " << run.computed << " of "
               << run.part_size << " points to " << args.out << "\n";
     return StopOnSignal::exit_code();
   }

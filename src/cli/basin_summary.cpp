@@ -44,7 +44,7 @@ nlohmann::ordered_json basin_summary_json(const Problem& problem, const BasinSpe
                                           const BasinRun& run, const nlohmann::ordered_json& out) {
   using Json = nlohmann::ordered_json;
   const ModelInfo& info = problem.model->info();
-  const std::vector<long> counts = count_outcomes(run.points);
+  const std::vector<long>& counts = run.counts;
   Json counts_json = Json::object();
   for (int o = 0; o < kBasinOutcomeCount; ++o)
     counts_json[to_string(static_cast<BasinOutcome>(o))] = counts[o];
@@ -54,7 +54,7 @@ nlohmann::ordered_json basin_summary_json(const Problem& problem, const BasinSpe
   };
   Json fixed = Json::object();
   for (const auto& entry : spec.fixed) fixed[info.state_names[entry.first]] = entry.second;
-  const long computed = static_cast<long>(run.points.size());
+  const long computed = run.computed;
   const double rate = run.seconds > 0.0 ? computed / run.seconds : 0.0;
   return {{"model", info.name},
           {"params", params_json(problem)},
