@@ -173,6 +173,7 @@ if(GAITCYCLE_BUILD_CLI)
     src/cli/basin_csv.cpp
     src/cli/basin_command.cpp
     src/cli/basin_merge_command.cpp
+    src/cli/basin_rows.cpp
   )
   set_target_properties(gaitcycle_cli PROPERTIES OUTPUT_NAME gaitcycle)
   target_include_directories(gaitcycle_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -278,6 +278,59 @@ const std::vector<BadInput>& cases() {
                           "ipopt guess_failed: the guess falls (its step does not complete)"));
     t.push_back(flag_case("FallingGuessNewton", "find {p} --state 0.2,0.4,-2,0 --solver newton", 1,
                           "newton guess_failed: the guess falls (its step does not complete)"));
+    // --- basin-merge and plot basin: corrupt parts and files, names for gnuplot ----------
+    // A whole 2 x 2 grid as a part of one (shard 0/1), rows as `basin` writes them; each
+    // case below breaks one thing (BasinCli.MergeOfTheTablesPartIsValid merges it intact).
+    const std::string head =
+        "# gaitcycle basin\n# model: simplest\n# params: gamma = 0.0089999999999999993\n"
+        "# fixed_point: 0.20031090054706141, -0.19983247300881807\n"
+        "# grid: theta_st 0.15:0.25:2 (varies fastest), theta_st_dot -0.3:-0.1:2; start states on the "
+        "section, the rest at the fixed point\n# walks: at most 30 steps; converged: max-norm distance\n"
+        "# points: 4\n";
+    const std::string columns = "theta_st,theta_st_dot,outcome,steps,distance\n";
+    const std::string r0 = "0.14999999999999999,-0.29999999999999999,fell_forward,0,0.10062180109412283\n";
+    const std::string r1 = "0.25,-0.29999999999999999,fell_backward,1,0.10000000000000001\n";
+    const std::string r2 = "0.14999999999999999,-0.10000000000000001,converged,12,9.9999999999999995e-07\n";
+    const std::string r3 = "0.25,-0.10000000000000001,walking,30,0.001\n";
+    const auto part = [=](const std::string& rows) { return head + "# shard: 0/1\n" + columns + rows; };
+    const std::string merge = "basin-merge --out {out}.csv";
+    t.push_back(file_case("BasinMergeTornLastRow", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walk"), merge, 2,
+                          "line 13: row \"0.25,-0.10000000000000001,walk\" has no line end: the file was cut short"));
+    t.push_back(file_case("BasinMergeTornLastNumber", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walking,30,0.00"),
+                          merge, 2, "line 13: row \"0.25,-0.10000000000000001,walking,30,0.00\" has no line end"));
+    t.push_back(file_case("BasinMergeGarbageRow", part(r0 + "hello, world\n" + r2 + r3), merge, 2,
+                          "line 11: row \"hello, world\": 2 field(s); accepted: 5 (theta_st,theta_st_dot,outcome,steps,distance)"));
+    t.push_back(file_case("BasinMergeEmptyRow", part(r0 + "\n" + r2 + r3), merge, 2,
+                          "line 11: row \"\": 1 field(s); accepted: 5"));
+    t.push_back(file_case("BasinMergeNanCoordinate", part(r0 + "nan,-0.29999999999999999,fell_backward,1,0.1\n" + r2 + r3),
+                          merge, 2, "line 11: row \"nan,-0.29999999999999999,fell_backward,1,0.1\": not grid point 1: "
+                                    "accepted: theta_st 0.25, theta_st_dot -0.29999999999999999"));
+    t.push_back(file_case("BasinMergeNanDistance", part(r0 + "0.25,-0.29999999999999999,fell_backward,1,nan\n" + r2 + r3),
+                          merge, 2, "line 11: row \"0.25,-0.29999999999999999,fell_backward,1,nan\": distance \"nan\" for "
+                                    "fell_backward; accepted: a finite number >= 0 in %.17g form"));
+    t.push_back(file_case("BasinMergeRowsSwapped", part(r1 + r0 + r2 + r3), merge, 2,
+                          "line 10: row \"0.25,-0.29999999999999999,fell_backward,1,0.10000000000000001\": not grid point 0"));
+    t.push_back(file_case("BasinMergeRowRepeated", part(r0 + r0 + r2 + r3), merge, 2, "line 11: row \"0.14999999999999999,"));
+    t.push_back(file_case("BasinMergeUnknownOutcome", part(r0 + "0.25,-0.29999999999999999,flew,1,0.1\n" + r2 + r3), merge, 2,
+                          "line 11: row \"0.25,-0.29999999999999999,flew,1,0.1\": outcome \"flew\"; accepted: converged, "
+                          "fell_forward, fell_backward, no_heel_strike, walking, off_section, integration_failed"));
+    t.push_back(file_case("BasinMergeStepsBeyondK", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walking,31,0.001\n"),
+                          merge, 2, "line 13: row \"0.25,-0.10000000000000001,walking,31,0.001\": steps \"31\" for walking; "
+                                    "accepted: 30"));
+    t.push_back(file_case("BasinMergeStepsNotAnInteger", part(r0 + "0.25,-0.29999999999999999,fell_backward,+1,0.1\n" + r2 + r3),
+                          merge, 2, "steps \"+1\" for fell_backward; accepted: an integer in [0, 29]"));
+    t.push_back(file_case("BasinMergeDistanceNotExact", part(r0 + "0.25,-0.29999999999999999,fell_backward,1,0.1\n" + r2 + r3),
+                          merge, 2, "line 11: row \"0.25,-0.29999999999999999,fell_backward,1,0.1\": distance \"0.1\""));
+    t.push_back(file_case("BasinMergeExtraRow", part(r0 + r1 + r2 + r3 + r3), merge, 2, "more lines than its 4 rows"));
+    t.push_back(file_case("BasinMergeNoGridLine", "# gaitcycle basin\n# points: 4\n# shard: 0/1\n" + columns + r0, merge, 2,
+                          "no '# grid:' line: not a gaitcycle basin file"));
+    t.push_back(file_case("BasinMergePointsDisagreeWithGrid",
+                          [=] {
+                            std::string text = part(r0 + r1 + r2 + r3);
+                            text.replace(text.find("# points: 4"), 11, "# points: 5");
+                            return text;
+                          },
+                          merge, 2, "'# points: 5' but the grid has 2 x 2 = 4"));
     return t;
   }();
   return table;

@@ -136,6 +136,47 @@ TEST(BasinCli, MergeRefusesIncompleteOrForeignParts) {
   for (const std::string& path : {p0, p1, other, cut}) std::remove(path.c_str());
 }
 
+// Real parts, corrupted one way at a time: each is refused naming the part and the line,
+// and no merged file appears (test_bad_inputs.cpp holds one row per kind of damage).
+TEST(BasinCli, MergeRefusesCorruptRowsNamingFileAndLine) {
+  const std::string p0 = temp_path("c0.csv"), p1 = temp_path("c1.csv"), bad = temp_path("bad.csv"),
+                    merged = temp_path("merged.csv");
+  ASSERT_EQ(run(basin_args(p0, " --shard 0/2")).exit_code, 0);
+  ASSERT_EQ(run(basin_args(p1, " --shard 1/2")).exit_code, 0);
+  const std::string text = slurp(p1);
+  const std::vector<std::string> rows = file_lines(p1);
+  // 0-based index of the first row (its line is row + 1): after `# shard: 1/2` and the columns.
+  const std::size_t row = std::find(rows.begin(), rows.end(), kColumns) - rows.begin() + 1;
+  ASSERT_LT(row, rows.size());
+  auto expect_refused = [&](const std::string& content, const std::string& part) {
+    std::ofstream(bad, std::ios::binary) << content;
+    const CliRun r = run("basin-merge " + p0 + " " + bad + " --out " + merged);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("gaitcycle: error: basin-merge part '" + bad + "': line ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_FALSE(std::ifstream(merged).good()) << "no merged file after " << part;
+  };
+  auto with_row = [&](std::size_t k, const std::string& replacement) {
+    std::string out;
+    for (std::size_t i = 0; i < rows.size(); ++i) out += (i == row + k ? replacement : rows[i]) + "\n";
+    return out;
+  };
+  const std::string last_line = std::to_string(rows.size());
+  expect_refused(text.substr(0, text.size() - 4), "line " + last_line + ": row ");  // torn
+  expect_refused(text.substr(0, text.size() - 4), "has no line end: the file was cut short");
+  expect_refused(with_row(3, "garbage"), "line " + std::to_string(row + 4) + ": row \"garbage\": 1 field(s)");
+  expect_refused(with_row(3, ""), "line " + std::to_string(row + 4) + ": row \"\": 1 field(s)");
+  std::string nan_x = rows[row + 5];
+  nan_x.replace(0, nan_x.find(','), "nan");
+  expect_refused(with_row(5, nan_x), "line " + std::to_string(row + 6) + ": row \"nan,");
+  expect_refused(with_row(5, nan_x), "not grid point 11: accepted: theta_st ");  // shard 1's 6th point
+  expect_refused(with_row(0, rows[row + 1]), "not grid point 1:");  // a row repeated
+  const CliRun intact = run("basin-merge " + p0 + " " + p1 + " --out " + merged);
+  EXPECT_EQ(intact.exit_code, 0) << intact.err;
+  for (const std::string& path : {p0, p1, bad, merged}) std::remove(path.c_str());
+}
+
 TEST(BasinCli, BadFlagsAreOneLineAndExitTwo) {
   const std::string out = temp_path("bad.csv");
   const std::string base = "basin " + problem("simplest.json") + " --out " + out;

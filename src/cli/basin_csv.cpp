@@ -7,12 +7,6 @@
 namespace gaitcycle::cli {
 namespace {
 
-std::string exact(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
 std::string axis_text(const ModelInfo& info, const BasinAxis& axis) {
   return info.state_names[axis.coordinate] + " " + format_number(axis.lo) + ":" +
          format_number(axis.hi) + ":" + std::to_string(axis.count);
@@ -20,21 +14,27 @@ std::string axis_text(const ModelInfo& info, const BasinAxis& axis) {
 
 }  // namespace
 
+std::string exact_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
 std::string basin_description(const Problem& problem, const BasinSpec& spec,
                               const Eigen::VectorXd& fixed_point) {
   const ModelInfo& info = problem.model->info();
   // `key: value` lines, as `plot basin` reads them (model, params, fixed_point).
   std::string text = "# gaitcycle basin\n# model: " + info.name + "\n# params:";
   for (int j = 0; j < info.parameter_count(); ++j)
-    text += (j ? ", " : " ") + info.parameters[j].name + " = " + exact(problem.params[j]);
-  text += "\n# fixed_point: " + exact(fixed_point[spec.first.coordinate]) + ", " +
-          exact(fixed_point[spec.second.coordinate]) + "\n# gait:";
+    text += (j ? ", " : " ") + info.parameters[j].name + " = " + exact_number(problem.params[j]);
+  text += "\n# fixed_point: " + exact_number(fixed_point[spec.first.coordinate]) + ", " +
+          exact_number(fixed_point[spec.second.coordinate]) + "\n# gait:";
   for (int i = 0; i < info.state_dim(); ++i)
-    text += (i ? ", " : " ") + info.state_names[i] + " = " + exact(fixed_point[i]);
+    text += (i ? ", " : " ") + info.state_names[i] + " = " + exact_number(fixed_point[i]);
   text += "\n# grid: " + axis_text(info, spec.first) + " (varies fastest), " +
           axis_text(info, spec.second) + "; start states on the section";
   for (const auto& [coordinate, value] : spec.fixed)
-    text += ", " + info.state_names[coordinate] + " = " + exact(value);
+    text += ", " + info.state_names[coordinate] + " = " + exact_number(value);
   text += ", the rest at the fixed point\n";
   const IntegratorOptions& o = problem.integrator;
   text += "# walks: at most " + std::to_string(spec.steps) +

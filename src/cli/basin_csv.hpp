@@ -35,6 +35,9 @@ inline constexpr const char* kShardPrefix = "# shard: ";
 /// `# interrupted: ` prefix of an interrupted run's last line.
 inline constexpr const char* kInterruptedPrefix = "# interrupted: ";
 
+/// `value` as the file writes every double: %.17g (it reads back exactly).
+std::string exact_number(double value);
+
 /// `# shard: I/N\n`.
 std::string shard_line(const BasinShard& shard);
 

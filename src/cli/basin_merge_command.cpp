@@ -1,7 +1,9 @@
 // gaitcycle basin-merge: joins the parts of a sharded basin (`basin --shard I/N`) into the
 // file one run writes. Rows are copied as text, so the merge is byte-exact; the parts must
 // describe the same run (identical comment lines but the shard line), be complete (no
-// `# interrupted` line), and hold every shard 0..N-1 exactly once.
+// `# interrupted` line), hold every shard 0..N-1 exactly once, and every row must be the
+// one `basin` writes for its grid point (basin_rows.hpp): a torn, edited or foreign row
+// is refused with its file and line, never copied.
 
 #include <cstdint>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "atomic_file_writer.hpp"
 #include "basin_csv.hpp"
 #include "basin_flags.hpp"
+#include "basin_rows.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "echo.hpp"
@@ -35,10 +38,11 @@ struct Part {
   BasinShard shard;
   long points = 0;  // M, of the whole grid
   long rows_read = 0;
+  long line = 0;  // lines read so far
 };
 
 InvalidInput part_error(const std::string& path, const std::string& what) {
-  return InvalidInput("basin-merge part '" + path + "': " + what);
+  return InvalidInput("basin-merge part '" + echo_path(path) + "': " + what);
 }
 
 Part open_part(const std::string& path) {
@@ -50,6 +54,7 @@ Part open_part(const std::string& path) {
   std::string line;
   bool has_shard = false, has_points = false;
   while (std::getline(*part.in, line)) {
+    ++part.line;
     if (starts_with(line, kShardPrefix)) {
       try {
         part.shard = parse_shard_flag(line.substr(std::string(kShardPrefix).size()));
@@ -77,15 +82,27 @@ Part open_part(const std::string& path) {
   return part;
 }
 
-// The part's next row, checking that it has one (and that it is a row).
-void copy_row(Part& part, std::string& out) {
+InvalidInput line_error(const Part& part, const std::string& what) {
+  return part_error(part.path, "line " + std::to_string(part.line) + ": " + what);
+}
+
+// The part's next row, that of grid point `index`, checking that it has one and that it
+// is that point's row, whole.
+void copy_row(Part& part, const BasinLayout& layout, long index, std::string& out) {
   std::string line;
-  if (!std::getline(*part.in, line) || starts_with(line, "#"))
+  const bool read = static_cast<bool>(std::getline(*part.in, line));
+  if (read) ++part.line;
+  if (!read || starts_with(line, "#"))
     throw part_error(part.path, "ends after " + std::to_string(part.rows_read) + " of its " +
                                     std::to_string(part.shard.size(part.points)) + " rows" +
                                     (starts_with(line, kInterruptedPrefix)
                                          ? " (" + line.substr(2) + "): rerun that shard"
                                          : std::string()));
+  if (part.in->eof())  // getline met the end before a line end: a file cut mid-row
+    throw line_error(part, "row " + echo_text(line) +
+                               " has no line end: the file was cut short; rerun that shard");
+  const std::string problem = basin_row_problem(layout, index, line);
+  if (!problem.empty()) throw line_error(part, problem);
   ++part.rows_read;
   out += line;
   out += '\n';
@@ -130,13 +147,25 @@ int run_basin_merge(const BasinMergeArgs& args) {
     by_index[part.shard.index] = &part;
   }
 
+  BasinLayout layout;
+  try {
+    layout = read_basin_layout(parts.front().description);
+  } catch (const InvalidInput& e) {
+    throw part_error(parts.front().path, e.what());
+  }
+  const std::string& description = parts.front().description;
+  const std::size_t columns = description.rfind('\n', description.size() - 2) + 1;
+  if (description.compare(columns, std::string::npos, layout_columns(layout) + "\n") != 0)
+    throw part_error(parts.front().path, "column line " +
+                                             echo_text(description.substr(columns, description.size() - columns - 1)) +
+                                             "; accepted: " + layout_columns(layout));
+
   AtomicFileWriter file(args.out);
   file.write(parts.front().description);
   constexpr std::size_t kPiece = 1 << 16;  // bytes per write
   std::string text;
-  const long points = parts.front().points;
-  for (long i = 0; i < points; ++i) {
-    copy_row(*by_index[i % count], text);
+  for (long i = 0; i < layout.points; ++i) {
+    copy_row(*by_index[i % count], layout, i, text);
     if (text.size() >= kPiece) {
       file.write(text);
       text.clear();
