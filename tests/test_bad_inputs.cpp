@@ -280,7 +280,7 @@ const std::vector<BadInput>& cases() {
                           "newton guess_failed: the guess falls (its step does not complete)"));
     // --- basin-merge and plot basin: corrupt parts and files, names for gnuplot ----------
     // A whole 2 x 2 grid as a part of one (shard 0/1), rows as `basin` writes them; each
-    // case below breaks one thing (BasinCli.MergeOfTheTablesPartIsValid merges it intact).
+    // case below breaks one thing, and its fragment names that thing.
     const std::string head =
         "# gaitcycle basin\n# model: simplest\n# params: gamma = 0.0089999999999999993\n"
         "# fixed_point: 0.20031090054706141, -0.19983247300881807\n"
@@ -331,6 +331,40 @@ const std::vector<BadInput>& cases() {
                             return text;
                           },
                           merge, 2, "'# points: 5' but the grid has 2 x 2 = 4"));
+    const std::string plot = "plot basin --out {out}.png";
+    t.push_back(file_case("PlotBasinOfOneShard", head + "# shard: 1/3\n" + columns + r1, plot, 2,
+                          ":8: # shard: \"1/3\": one part of a sharded basin; accepted: a whole run (join all the parts "
+                          "with gaitcycle basin-merge)"));
+    t.push_back(file_case("PlotBasinRowsRepeated", head + columns + r0 + r1 + r2 + r3 + r0 + r1 + r2 + r3, plot, 2,
+                          ":7: '# points: 4' but the file has 8 cells (rows repeat)"));
+    t.push_back(file_case("PlotBasinRowsRepeatedWithoutPointsLine",
+                          columns + r0 + r1 + r2 + r3 + r0 + r1 + r2 + r3, plot, 2,
+                          ":6: theta_st_dot -0.3 after -0.1: the grid's values repeat or turn back (rows repeat?)"));
+    t.push_back(file_case("PlotBasinMissingRows", head + columns + r0 + r1, plot, 2,
+                          ":7: '# points: 4' but the file has 2 cells and is not marked '# interrupted'"));
+    t.push_back(file_case("PlotBasinUnknownModel", "# model: walker2000\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: # model: \"walker2000\": must be one of "));
+    t.push_back(file_case("PlotBasinModelWithControlCharacter",
+                          "# model: simplest\x1b[2J\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: \"# model: simplest\\x1b[2J\" holds a control character; accepted: printable text"));
+    t.push_back(file_case("PlotBasinCoordinateNotAState",
+                          "# model: simplest\ntheta_st,knee,outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":2: header coordinate 2 = \"knee\": must be a state of simplest: theta_st, phi, theta_st_dot or phi_dot"));
+    t.push_back(file_case("PlotBasinCoordinateNotAName",
+                          "theta_st,set output '/tmp/x',outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: header coordinate 2 = \"set output '/tmp/x'\": must be a name [A-Za-z_][A-Za-z0-9_]*"));
+    t.push_back(file_case("PlotBasinCoordinateWithControlCharacter",
+                          "theta_st,theta\rst_dot,outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: \"theta_st,theta\\rst_dot,outcome,steps,distance\" holds a control character"));
+    t.push_back(file_case("PlotBasinParamsNotTheModels",
+                          "# model: simplest\n# params: gamma = 0.009, system('rm') = 1\n" + columns + r0 + r1 + r2 + r3,
+                          plot, 2, ":2: # params: name \"system('rm')\": must be a parameter of simplest: gamma"));
+    t.push_back(file_case("PlotBasinParamsValueNotANumber",
+                          "# model: simplest\n# params: gamma = 0.009'\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":2: # params: gamma = \"0.009'\": must be a finite number (NAME = VALUE, ...)"));
+    t.push_back(file_case("PlotBasinParamsWithoutModelNotAName",
+                          "# params: a b = 1\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: # params: name \"a b\": must be a name [A-Za-z_][A-Za-z0-9_]*"));
     return t;
   }();
   return table;

@@ -4,7 +4,10 @@
 // grid order, the first coordinate varying fastest; comment lines start with '#'. Comments
 // this reader understands: `# interrupted` (the grid stops early), `# fixed_point: X, Y`
 // (the gait's fixed point in the two coordinates), `# model: ...` and `# params: ...`
-// (shown in the title).
+// (shown in the title), `# points: M` (the cells the whole grid has) and `# shard: I/N`
+// (a part, refused). Every name that reaches the picture is checked: the model one of the
+// CLI's, the coordinates its states (plain identifiers without a model), the parameters
+// its own with numbers, no control characters.
 
 #include <optional>
 #include <string>
