@@ -18,6 +18,9 @@ target_link_libraries(bench_floor PRIVATE benchmark::benchmark Boost::boost)
 add_executable(bench_basin bench_basin.cpp)
 target_link_libraries(bench_basin PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
 
+add_executable(bench_basin_memory bench_basin_memory.cpp)
+target_link_libraries(bench_basin_memory PRIVATE gaitcycle gaitcycle_walkers benchmark::benchmark)
+
 # Not a benchmark: the table behind IntegratorOptions::kToleranceScale (README, Integration).
 add_executable(calibrate_tolerance calibrate_tolerance.cpp)
 target_link_libraries(calibrate_tolerance PRIVATE Eigen3::Eigen Boost::boost)
