@@ -174,6 +174,7 @@ if(GAITCYCLE_BUILD_CLI)
     src/cli/basin_csv.cpp
     src/cli/basin_command.cpp
     src/cli/basin_merge_command.cpp
+    src/cli/basin_rows.cpp
   )
   target_include_directories(gaitcycle_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
     ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)

@@ -322,6 +322,93 @@ const std::vector<BadInput>& cases() {
                           "--plot = \"\": must be a folder's path (made if missing), not empty"));
     t.push_back(flag_case("ContinueEmptyPlotFolder", "continue {p} --param gamma --from 0.009 --to 0.0095 --plot ''", 2,
                           "--plot = \"\": must be a folder's path (made if missing), not empty"));
+    // --- basin-merge and plot basin: corrupt parts and files, names for gnuplot ----------
+    // A whole 2 x 2 grid as a part of one (shard 0/1), rows as `basin` writes them; each
+    // case below breaks one thing, and its fragment names that thing.
+    const std::string head =
+        "# gaitcycle basin\n# model: simplest\n# params: gamma = 0.0089999999999999993\n"
+        "# fixed_point: 0.20031090054706141, -0.19983247300881807\n"
+        "# grid: theta_st 0.15:0.25:2 (varies fastest), theta_st_dot -0.3:-0.1:2; start states on the "
+        "section, the rest at the fixed point\n# walks: at most 30 steps; converged: max-norm distance\n"
+        "# points: 4\n";
+    const std::string columns = "theta_st,theta_st_dot,outcome,steps,distance\n";
+    const std::string r0 = "0.14999999999999999,-0.29999999999999999,fell_forward,0,0.10062180109412283\n";
+    const std::string r1 = "0.25,-0.29999999999999999,fell_backward,1,0.10000000000000001\n";
+    const std::string r2 = "0.14999999999999999,-0.10000000000000001,converged,12,9.9999999999999995e-07\n";
+    const std::string r3 = "0.25,-0.10000000000000001,walking,30,0.001\n";
+    const auto part = [=](const std::string& rows) { return head + "# shard: 0/1\n" + columns + rows; };
+    const std::string merge = "basin-merge --out {out}.csv";
+    t.push_back(file_case("BasinMergeTornLastRow", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walk"), merge, 2,
+                          "line 13: row \"0.25,-0.10000000000000001,walk\" has no line end: the file was cut short"));
+    t.push_back(file_case("BasinMergeTornLastNumber", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walking,30,0.00"),
+                          merge, 2, "line 13: row \"0.25,-0.10000000000000001,walking,30,0.00\" has no line end"));
+    t.push_back(file_case("BasinMergeGarbageRow", part(r0 + "hello, world\n" + r2 + r3), merge, 2,
+                          "line 11: row \"hello, world\": 2 field(s); accepted: 5 (theta_st,theta_st_dot,outcome,steps,distance)"));
+    t.push_back(file_case("BasinMergeEmptyRow", part(r0 + "\n" + r2 + r3), merge, 2,
+                          "line 11: row \"\": 1 field(s); accepted: 5"));
+    t.push_back(file_case("BasinMergeNanCoordinate", part(r0 + "nan,-0.29999999999999999,fell_backward,1,0.1\n" + r2 + r3),
+                          merge, 2, "line 11: row \"nan,-0.29999999999999999,fell_backward,1,0.1\": not grid point 1: "
+                                    "accepted: theta_st 0.25, theta_st_dot -0.29999999999999999"));
+    t.push_back(file_case("BasinMergeNanDistance", part(r0 + "0.25,-0.29999999999999999,fell_backward,1,nan\n" + r2 + r3),
+                          merge, 2, "line 11: row \"0.25,-0.29999999999999999,fell_backward,1,nan\": distance \"nan\" for "
+                                    "fell_backward; accepted: a finite number >= 0 in %.17g form"));
+    t.push_back(file_case("BasinMergeRowsSwapped", part(r1 + r0 + r2 + r3), merge, 2,
+                          "line 10: row \"0.25,-0.29999999999999999,fell_backward,1,0.10000000000000001\": not grid point 0"));
+    t.push_back(file_case("BasinMergeRowRepeated", part(r0 + r0 + r2 + r3), merge, 2, "line 11: row \"0.14999999999999999,"));
+    t.push_back(file_case("BasinMergeUnknownOutcome", part(r0 + "0.25,-0.29999999999999999,flew,1,0.1\n" + r2 + r3), merge, 2,
+                          "line 11: row \"0.25,-0.29999999999999999,flew,1,0.1\": outcome \"flew\"; accepted: converged, "
+                          "fell_forward, fell_backward, no_heel_strike, walking, off_section, integration_failed"));
+    t.push_back(file_case("BasinMergeStepsBeyondK", part(r0 + r1 + r2 + "0.25,-0.10000000000000001,walking,31,0.001\n"),
+                          merge, 2, "line 13: row \"0.25,-0.10000000000000001,walking,31,0.001\": steps \"31\" for walking; "
+                                    "accepted: 30"));
+    t.push_back(file_case("BasinMergeStepsNotAnInteger", part(r0 + "0.25,-0.29999999999999999,fell_backward,+1,0.1\n" + r2 + r3),
+                          merge, 2, "steps \"+1\" for fell_backward; accepted: an integer in [0, 29]"));
+    t.push_back(file_case("BasinMergeDistanceNotExact", part(r0 + "0.25,-0.29999999999999999,fell_backward,1,0.1\n" + r2 + r3),
+                          merge, 2, "line 11: row \"0.25,-0.29999999999999999,fell_backward,1,0.1\": distance \"0.1\""));
+    t.push_back(file_case("BasinMergeExtraRow", part(r0 + r1 + r2 + r3 + r3), merge, 2, "more lines than its 4 rows"));
+    t.push_back(file_case("BasinMergeNoGridLine", "# gaitcycle basin\n# points: 4\n# shard: 0/1\n" + columns + r0, merge, 2,
+                          "no '# grid:' line: not a gaitcycle basin file"));
+    t.push_back(file_case("BasinMergePointsDisagreeWithGrid",
+                          [=] {
+                            std::string text = part(r0 + r1 + r2 + r3);
+                            text.replace(text.find("# points: 4"), 11, "# points: 5");
+                            return text;
+                          },
+                          merge, 2, "'# points: 5' but the grid has 2 x 2 = 4"));
+    const std::string plot = "plot basin --out {out}.png";
+    t.push_back(file_case("PlotBasinOfOneShard", head + "# shard: 1/3\n" + columns + r1, plot, 2,
+                          ":8: # shard: \"1/3\": one part of a sharded basin; accepted: a whole run (join all the parts "
+                          "with gaitcycle basin-merge)"));
+    t.push_back(file_case("PlotBasinRowsRepeated", head + columns + r0 + r1 + r2 + r3 + r0 + r1 + r2 + r3, plot, 2,
+                          ":7: '# points: 4' but the file has 8 cells (rows repeat)"));
+    t.push_back(file_case("PlotBasinRowsRepeatedWithoutPointsLine",
+                          columns + r0 + r1 + r2 + r3 + r0 + r1 + r2 + r3, plot, 2,
+                          ":6: theta_st_dot -0.3 after -0.1: the grid's values repeat or turn back (rows repeat?)"));
+    t.push_back(file_case("PlotBasinMissingRows", head + columns + r0 + r1, plot, 2,
+                          ":7: '# points: 4' but the file has 2 cells and is not marked '# interrupted'"));
+    t.push_back(file_case("PlotBasinUnknownModel", "# model: walker2000\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: # model: \"walker2000\": must be one of "));
+    t.push_back(file_case("PlotBasinModelWithControlCharacter",
+                          "# model: simplest\x1b[2J\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: \"# model: simplest\\x1b[2J\" holds a control character; accepted: printable text"));
+    t.push_back(file_case("PlotBasinCoordinateNotAState",
+                          "# model: simplest\ntheta_st,knee,outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":2: header coordinate 2 = \"knee\": must be a state of simplest: theta_st, phi, theta_st_dot or phi_dot"));
+    t.push_back(file_case("PlotBasinCoordinateNotAName",
+                          "theta_st,set output '/tmp/x',outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: header coordinate 2 = \"set output '/tmp/x'\": must be a name [A-Za-z_][A-Za-z0-9_]*"));
+    t.push_back(file_case("PlotBasinCoordinateWithControlCharacter",
+                          "theta_st,theta\rst_dot,outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: \"theta_st,theta\\rst_dot,outcome,steps,distance\" holds a control character"));
+    t.push_back(file_case("PlotBasinParamsNotTheModels",
+                          "# model: simplest\n# params: gamma = 0.009, system('rm') = 1\n" + columns + r0 + r1 + r2 + r3,
+                          plot, 2, ":2: # params: name \"system('rm')\": must be a parameter of simplest: gamma"));
+    t.push_back(file_case("PlotBasinParamsValueNotANumber",
+                          "# model: simplest\n# params: gamma = 0.009'\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":2: # params: gamma = \"0.009'\": must be a finite number (NAME = VALUE, ...)"));
+    t.push_back(file_case("PlotBasinParamsWithoutModelNotAName",
+                          "# params: a b = 1\n" + columns + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: # params: name \"a b\": must be a name [A-Za-z_][A-Za-z0-9_]*"));
     return t;
   }();
   return table;
