@@ -328,6 +328,21 @@ TEST_F(PlotInjection, OnePointBranchIsDrawn) {
 }
 
 
+// Every outcome basin writes is drawn, off_section's nan distance included.
+TEST_F(PlotInjection, BasinOfEveryOutcomeIsDrawn) {
+  const std::string input = write("all.csv", "# model: simplest\n# params: gamma = 0.0089999999999999993\n"
+                                             "theta_st,theta_st_dot,outcome,steps,distance\n"
+                                             "0.1,-0.3,converged,10,1.5\n0.2,-0.3,off_section,0,nan\n"
+                                             "0.1,-0.2,integration_failed,1,0.5\n0.2,-0.2,no_heel_strike,1,0.1\n");
+  const CliRun r = run_args({"plot", "basin", input, "--out", dir() + "/all.svg"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string script = slurp(dir() + "/all.gp");
+  EXPECT_NE(script.find("'off section'"), std::string::npos);
+  EXPECT_NE(script.find("'integration failed'"), std::string::npos);
+  // The title's numbers in the shortest form that reads back the same (issue 22, item 6).
+  EXPECT_NE(script.find("γ = 0.009'"), std::string::npos) << script;
+}
+
 // Issue 21, item 4: the places a picture goes are checked before drawing.
 TEST_F(PlotInjection, OutThatIsADirectoryIsRefusedBeforeDrawing) {
   const std::string input = write("good.json", branch_json().dump());

@@ -134,8 +134,10 @@ void check_names(const std::string& source, const Located& model_line, const Loc
 }  // namespace
 
 const std::vector<std::string>& basin_outcomes() {
-  static const std::vector<std::string> outcomes = {"converged", "walking", "fell_forward",
-                                                    "fell_backward", "no_heel_strike"};
+  // Every outcome `basin` writes (to_string(BasinOutcome)).
+  static const std::vector<std::string> outcomes = {"converged",      "walking",     "fell_forward",
+                                                    "fell_backward",  "no_heel_strike", "off_section",
+                                                    "integration_failed"};
   return outcomes;
 }
 
@@ -228,7 +230,11 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
       return col < 0 ? NAN : schema::flag_number(echo_path(source) + ":" + std::to_string(line_no) + ": " + header[std::size_t(col)], fields[std::size_t(col)], schema::RealRule{});
     };
     f.steps.push_back(optional_number(steps_col));
-    f.distance.push_back(optional_number(distance_col));
+    // A start off the section has no distance to the gait (basin writes nan).
+    const bool off_section = names[std::size_t(f.outcome.back())] == "off_section";
+    f.distance.push_back(off_section && distance_col >= 0 && fields[std::size_t(distance_col)] == "nan"
+                             ? NAN
+                             : optional_number(distance_col));
   }
   if (header.empty()) throw InvalidInput(echo_path(source) + ": no header line (a basin CSV starts with its column names)");
   check_names(source, model_line, params_line, header_line, f.model, {f.x_name, f.y_name}, f.params);

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
+#include "format.hpp"
 #include "plot_kinds.hpp"
 #include "plot_table.hpp"
 #include "plot_text.hpp"
@@ -12,8 +14,10 @@ namespace gaitcycle::cli {
 namespace {
 
 // Outcome colours, in basin_outcomes() order: converged green, still walking sky blue,
-// falls forward vermillion and backward orange, no heel strike purple (Okabe-Ito).
-const char* const kOutcomeColours[] = {"#009E73", "#56B4E9", "#D55E00", "#E69F00", "#CC79A7"};
+// falls forward vermillion and backward orange, no heel strike purple, integration failed
+// blue (Okabe-Ito), and off the section grey.
+const char* const kOutcomeColours[] = {"#009E73", "#56B4E9", "#D55E00", "#E69F00",
+                                       "#CC79A7", "#BBBBBB", "#0072B2"};
 
 // The unit of a grid coordinate, guessed from its name: a rate, an angle, or none.
 std::string axis_label(const std::string& name) {
@@ -28,6 +32,22 @@ std::string outcome_words(std::string outcome) {
   for (char& c : outcome)
     if (c == '_') c = ' ';
   return outcome;
+}
+
+// "γ = 0.009, β = 0.5" of a checked `# params:` value "gamma = 0.0089999999999999993, ...":
+// the numbers in the shortest form that reads back the same, as every other title has them.
+std::string params_title(const std::string& params) {
+  std::string title;
+  std::stringstream in(params);
+  for (std::string entry; std::getline(in, entry, ',');) {
+    const std::size_t equals = entry.find('=');
+    std::stringstream name(entry.substr(0, equals));
+    std::string word;
+    name >> word;
+    title += (title.empty() ? "" : ", ") + symbol(word) + " = " +
+             format_number(std::strtod(entry.c_str() + equals + 1, nullptr));
+  }
+  return title;
 }
 
 std::string range(const char* axis, const std::vector<double>& v) {
@@ -66,10 +86,10 @@ Picture basin_picture(const BasinFile& basin, const PictureFiles& files) {
     table.row({NAN, NAN});
 
   std::string about = basin.model.empty() ? enhanced_literal(basin.source) : enhanced_literal(basin.model);
-  if (!basin.params.empty()) about += ", " + enhanced_literal(basin.params);
+  if (!basin.params.empty()) about += ", " + params_title(basin.params);
   if (basin.interrupted) about += " (interrupted)";
   std::ostringstream s;
-  s << script_head(files, "basin map", 1000, 820) << "set title " << gp_quote("basin of attraction: " + about)
+  s << script_head(files, "basin map", 1000, 820) << "set title " << gp_title("basin of attraction: " + about)
     << "\n"
     << "set xlabel " << gp_quote(axis_label(basin.x_name)) << "\n"
     << "set ylabel " << gp_quote(axis_label(basin.y_name)) << "\n"
