@@ -20,7 +20,14 @@ namespace gaitcycle {
 /// Multipliers of a gait and their verdict.
 struct Stability {
   Eigen::VectorXcd multipliers;          ///< eigenvalues of DP (n), by decreasing modulus
+  /// n x n: column i is a unit eigenvector of DP for multipliers[i] (DP v = mu v), its
+  /// largest component real and positive; e.g. the direction of a period doubling at -1.
+  Eigen::MatrixXcd eigenvectors;
   Eigen::VectorXcd section_multipliers;  ///< of the map on the section (n - 1), likewise
+  /// n x (n - 1): column i, in the section's coordinates, an eigenvector of DP for
+  /// section_multipliers[i] (V w for the eigenvector w of V^T DP V), normalised likewise
+  /// (from the flow's basis Q: DP Q w / mu, for mu != 0).
+  Eigen::MatrixXcd section_eigenvectors;
   Eigen::MatrixXd section_jacobian;      ///< Q^T DP Q
   double max_abs_multiplier = 0.0;       ///< largest modulus
   bool stable = false;                   ///< every multiplier strictly inside the unit circle
@@ -45,5 +52,10 @@ Stability analyze_stability(const HybridModel& model, const Eigen::VectorXd& x,
 
 /// Sorts complex values by decreasing modulus (ties: decreasing real, then imaginary part).
 Eigen::VectorXcd sort_by_modulus(const Eigen::VectorXcd& values);
+
+/// The eigenvalues of the square matrix A sorted as sort_by_modulus, and its eigenvectors in
+/// the same order (columns of `vectors`, unit length, largest component real and positive).
+void sorted_eigen_pairs(const Eigen::MatrixXd& A, Eigen::VectorXcd& values,
+                        Eigen::MatrixXcd& vectors);
 
 }  // namespace gaitcycle
