@@ -88,6 +88,7 @@ add_library(gaitcycle
   src/cascade.cpp
   src/guess_check.cpp
   src/feasibility.cpp
+  src/gait_measures.cpp
   src/work_pool.cpp
   src/basin.cpp
   src/ipopt_clock.cpp
