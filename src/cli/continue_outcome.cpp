@@ -10,6 +10,8 @@
 #include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/parameters.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
+#include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stability.hpp"
 #include "report.hpp"
 #include "schema.hpp"
 
@@ -27,14 +29,24 @@ GivenStep given(const std::optional<double>& flag, const char* flag_name,
 nlohmann::ordered_json point_json(const HybridModel& model, Eigen::VectorXd p, int index,
                                   const IntegratorOptions& integrator, const BranchPoint& b) {
   p[index] = b.parameter;
-  return {{"parameter", b.parameter},
-          {"fixed_point", std::vector<double>(b.x.data(), b.x.data() + b.x.size())},
-          {"period", b.period},
-          {"step_periods", b.step_periods},
-          {"eigenvalues", complex_pairs_json(b.multipliers)},
-          {"max_abs_eigenvalue", b.max_abs_multiplier},
-          {"stable", b.stable},
-          {"feasibility", feasibility_json(model, b.x, b.period, p, integrator)}};
+  nlohmann::ordered_json j = {
+      {"parameter", b.parameter},
+      {"fixed_point", std::vector<double>(b.x.data(), b.x.data() + b.x.size())},
+      {"period", b.period}};
+  j.update(measures_json(model, b.x, b.period, p, integrator));
+  // The branch keeps the multipliers only: the eigenvectors come from the point's step map.
+  const StepResult step = simulate_step(model, b.x, p, integrator, Sensitivity::kState);
+  const Eigen::MatrixXcd vectors =
+      step.completed() ? analyze_stability_on_section(step.dP_dx, step.section_basis).section_eigenvectors
+                       : Eigen::MatrixXcd();
+  j.update(nlohmann::ordered_json{
+      {"step_periods", b.step_periods},
+      {"eigenvalues", complex_pairs_json(b.multipliers)},
+      {"eigenvectors", complex_columns_json(vectors)},
+      {"max_abs_eigenvalue", b.max_abs_multiplier},
+      {"stable", b.stable},
+      {"feasibility", feasibility_json(model, b.x, b.period, p, integrator)}});
+  return j;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "format.hpp"
+#include "gaitcycle/gait_measures.hpp"
 #include "gaitcycle/repeated_step_model.hpp"
 
 namespace gaitcycle::cli {
@@ -95,6 +96,18 @@ std::string feasibility_line(const Feasibility& f) {
          buffer;
 }
 
+// Per cycle for a period-K gait, as the period line says.
+std::string measures_line(const GaitMeasures& m, int steps) {
+  if (!m.available) return "";
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer,
+                "step length %.4g%s, speed %.4g (Froude %.4g), cost of transport %.4g (gravity "
+                "supplies %.4g)",
+                m.step_length, steps > 1 ? (" (all " + std::to_string(steps) + " steps)").c_str() : "",
+                m.speed, m.froude_number, m.cost_of_transport, m.gravity_cost_of_transport);
+  return buffer;
+}
+
 }  // namespace
 
 nlohmann::ordered_json feasibility_json(const HybridModel& model, const Eigen::VectorXd& x,
@@ -108,6 +121,23 @@ nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i)
     pairs.push_back({values[i].real(), values[i].imag()});
   return pairs;
+}
+
+nlohmann::ordered_json complex_columns_json(const Eigen::MatrixXcd& vectors) {
+  nlohmann::ordered_json columns = nlohmann::ordered_json::array();
+  for (Eigen::Index c = 0; c < vectors.cols(); ++c) columns.push_back(complex_pairs_json(vectors.col(c)));
+  return columns;
+}
+
+nlohmann::ordered_json measures_json(const HybridModel& model, const Eigen::VectorXd& x,
+                                     double period, const Eigen::VectorXd& p,
+                                     const IntegratorOptions& integrator) {
+  const GaitMeasures m = measure_gait(model, x, p, period, integrator);
+  return {{"step_length", finite_or_null(m.step_length)},
+          {"speed", finite_or_null(m.speed)},
+          {"froude_number", finite_or_null(m.froude_number)},
+          {"cost_of_transport", finite_or_null(m.cost_of_transport)},
+          {"gravity_cost_of_transport", finite_or_null(m.gravity_cost_of_transport)}};
 }
 
 nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
@@ -125,7 +155,11 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
       {"state_names", info.state_names},
       {"fixed_point", vector_json(fp.x)},
       {"period", fp.period},
+  };
+  j.update(measures_json(*problem.model, fp.x, fp.period, problem.params, problem.integrator));
+  j.update(nlohmann::ordered_json{
       {"eigenvalues", complex_pairs_json(stability.multipliers)},
+      {"eigenvectors", complex_columns_json(stability.eigenvectors)},
       {"section_eigenvalues", complex_pairs_json(stability.section_multipliers)},
       {"max_abs_eigenvalue", stability.max_abs_multiplier},
       {"stable", stability.stable},
@@ -135,7 +169,7 @@ nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& fp,
       {"solver", solver},
       {"integrator",
        {{"abs_tol", problem.integrator.abs_tol}, {"rel_tol", problem.integrator.rel_tol}}},
-  };
+  });
   if (!fp.phase_durations.empty()) j["phase_durations"] = fp.phase_durations;
   return j;
 }
@@ -163,6 +197,9 @@ void print_gait(std::ostream& out, const Problem& problem, const FoundGait& fp,
   const std::string physics = feasibility_line(
       assess_feasibility(*problem.model, fp.x, problem.params, fp.period, problem.integrator));
   if (!physics.empty()) out << physics << "\n";
+  const std::string measures = measures_line(
+      measure_gait(*problem.model, fp.x, problem.params, fp.period, problem.integrator), steps);
+  if (!measures.empty()) out << measures << "\n";
   out << fp.solver << ": " << fp.iterations << " iterations, " << fixed(fp.seconds * 1e3, 2)
       << " ms; event simulation check: max |P(x) - x| = " << sci(fp.residual) << "\n";
   // Which of Ipopt's routes answered (shooting.hpp, anchor_to_guess).
@@ -191,17 +228,21 @@ nlohmann::ordered_json search_json(const Problem& problem, const SearchResult& s
 nlohmann::ordered_json gaits_json(const Problem& problem, const SearchResult& search,
                                   const nlohmann::ordered_json& warm_start) {
   nlohmann::ordered_json gaits = nlohmann::ordered_json::array();
-  for (const Gait& g : search.gaits)
-    gaits.push_back({{"fixed_point", vector_json(g.x)},
-                     {"period", g.period},
-                     {"phase_durations", g.phase_durations},
-                     {"eigenvalues", complex_pairs_json(g.stability.multipliers)},
-                     {"section_eigenvalues", complex_pairs_json(g.stability.section_multipliers)},
-                     {"max_abs_eigenvalue", g.stability.max_abs_multiplier},
-                     {"stable", g.stability.stable},
-                     {"residual", g.residual},
-                     {"feasibility", feasibility_json(*problem.model, g.x, g.period, problem.params,
-                                                     problem.integrator)}});
+  for (const Gait& g : search.gaits) {
+    nlohmann::ordered_json gait = {{"fixed_point", vector_json(g.x)}, {"period", g.period}};
+    gait.update(measures_json(*problem.model, g.x, g.period, problem.params, problem.integrator));
+    gait.update(nlohmann::ordered_json{
+        {"phase_durations", g.phase_durations},
+        {"eigenvalues", complex_pairs_json(g.stability.multipliers)},
+        {"eigenvectors", complex_columns_json(g.stability.eigenvectors)},
+        {"section_eigenvalues", complex_pairs_json(g.stability.section_multipliers)},
+        {"max_abs_eigenvalue", g.stability.max_abs_multiplier},
+        {"stable", g.stability.stable},
+        {"residual", g.residual},
+        {"feasibility", feasibility_json(*problem.model, g.x, g.period, problem.params,
+                                         problem.integrator)}});
+    gaits.push_back(std::move(gait));
+  }
   nlohmann::ordered_json j = {{"model", problem.model->info().name},
                               {"params", params_json(problem)},
                               {"state_names", problem.model->info().state_names},

@@ -21,6 +21,13 @@ nlohmann::ordered_json feasibility_json(const HybridModel& model, const Eigen::V
                                         double period, const Eigen::VectorXd& p,
                                         const IntegratorOptions& integrator);
 nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values);
+/// Each column of `vectors` as a list of [re, im] pairs.
+nlohmann::ordered_json complex_columns_json(const Eigen::MatrixXcd& vectors);
+/// The gait's step_length, speed, froude_number, cost_of_transport and
+/// gravity_cost_of_transport (gait_measures.hpp; null where the model has no body).
+nlohmann::ordered_json measures_json(const HybridModel& model, const Eigen::VectorXd& x,
+                                     double period, const Eigen::VectorXd& p,
+                                     const IntegratorOptions& integrator);
 
 nlohmann::ordered_json gait_json(const Problem& problem, const FoundGait& gait,
                                  const Stability& stability);
