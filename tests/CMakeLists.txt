@@ -31,6 +31,7 @@ add_executable(gaitcycle_tests
   test_output_files.cpp
   test_limits.cpp
   test_gait_measures.cpp
+  test_simulate_gait.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE

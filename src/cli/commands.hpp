@@ -32,6 +32,8 @@ struct SimulateArgs {
   int steps = 10;
   std::optional<std::string> out;
   bool json = false;
+  bool gait = false;                 ///< find the gait (--state: its guess), walk from its fixed point
+  std::optional<double> output_dt;   ///< --out's sampling (overrides integrator.output_dt)
 };
 int run_simulate(const SimulateArgs& args);
 

@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "echo.hpp"
+#include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "stop_signal.hpp"
 #include "limits.hpp"
@@ -143,6 +144,15 @@ int main(int argc, char** argv) {
               "write the walk: FILE.csv (time,step,phase,state) or FILE.json");
   add_set_option(*sim_cmd, sim.sets);
   sim_cmd->add_flag("--json", sim.json, "print the summary as one JSON object");
+  sim_cmd->add_flag("--gait", sim.gait,
+                    "find the gait as `find` does (--state: its guess) and walk from its fixed point");
+  add_checked(*sim_cmd, "--output-dt", sim.output_dt,
+              [](const std::string& flag, const std::string& value) {
+                const double dt = schema::flag_number(flag, value, L::kOutputDt);
+                if (dt != 0.0 && dt < L::kFinestOutputDt) schema::reject(flag, format_number(dt), L::kOutputDt.accepted());
+                return dt;
+              },
+              "--out's time between rows (default integrator.output_dt; 0: every integrator step)");
 
   ContinueArgs cont;
   auto* cont_cmd = app.add_subcommand("continue", "follow a gait as a parameter changes");

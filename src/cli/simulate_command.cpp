@@ -2,11 +2,13 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
 #include "echo.hpp"
 #include "commands.hpp"
+#include "find_outcome.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/simulation.hpp"
@@ -37,6 +39,19 @@ std::string trajectory_csv(const std::vector<std::string>& columns,
   return csv.str();
 }
 
+// --gait: the fixed point of the gait `find` would report (--state as its guess), or
+// nullopt after saying on stderr why there is none.
+std::optional<Eigen::VectorXd> found_fixed_point(Problem problem, const SimulateArgs& args) {
+  FindRequest request;
+  if (args.state) request.state = parse_state(*args.state, problem.model->info().state_dim(), "--state");
+  const std::string warm_start = prepare_find(problem, request);
+  const FindOutcome found = compute_find(problem, request, warm_start, nullptr);
+  throw_if_interrupted();  // a solve cut short by the signal is not an answer
+  if (found.ok) return found.gait->x;
+  std::cerr << "gaitcycle simulate: no gait: " << echo_path(problem.source) << ": " << found.failure << "\n";
+  return std::nullopt;
+}
+
 }  // namespace
 
 int run_simulate(const SimulateArgs& args) {
@@ -44,9 +59,19 @@ int run_simulate(const SimulateArgs& args) {
   StopOnSignal stop_on_signal;
   // Checked before any work; meaningful only with --out.
   const OutputFormat format = args.out ? check_output_path(*args.out) : OutputFormat::kJson;
-  const Problem problem =
-      load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
-  const Eigen::VectorXd x0 = initial_state(problem, args.state);
+  Problem problem = load_problem_file(args.problem, cli_registry(), parse_overrides(args.sets));
+  if (args.output_dt) {
+    if (!args.out)
+      throw InvalidInput("--output-dt = " + format_number(*args.output_dt) +
+                         ": samples the trajectory that --out writes; give --out FILE.csv or FILE.json");
+    problem.integrator.output_dt = *args.output_dt;
+  }
+  std::optional<Eigen::VectorXd> start;
+  if (args.gait) {
+    start = found_fixed_point(problem, args);
+    if (!start) return kExitNoGait;
+  }
+  const Eigen::VectorXd x0 = start ? *start : initial_state(problem, args.state);
   const ModelInfo& info = problem.model->info();
 
   // A coordinate the phase lacks is empty (CSV) or null (JSON).
