@@ -200,6 +200,14 @@ TEST(GaitMeasures, EveryGaitOfTheSearchHasThem) {
   }
 }
 
+TEST(GaitMeasures, TheSearchsTableHasStepLengthAndSpeed) {
+  const CliRun r = run("find " + problem("simplest.json") + " --all");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("phi_dot        step     speed     max|mult|  stable\n"), std::string::npos) << r.out;
+  // The long gait (README): 2 sin(0.2003109) = 0.397948 in 3.882464.
+  EXPECT_NE(r.out.find(" 0.397948  0.102499   0.58911  yes\n"), std::string::npos) << r.out;
+}
+
 TEST(GaitMeasures, ContinuationPointsHaveThem) {
   const CliRun r = run("continue " + problem("simplest.json") +
                        " --param gamma --from 0.009 --to 0.0095 --step 2.5e-4 --max-step 2.5e-4 --json");

@@ -259,10 +259,12 @@ void print_gaits(std::ostream& out, const Problem& problem, const SearchResult& 
   const auto& names = problem.model->info().state_names;
   out << "  period        ";
   for (const auto& n : names) out << n << std::string(n.size() < 15 ? 15 - n.size() : 1, ' ');
-  out << "max|mult|  stable\n";
+  out << "step     speed     max|mult|  stable\n";
   for (const Gait& g : search.gaits) {
     out << "  " << fixed(g.period, 8);
     for (Eigen::Index i = 0; i < g.x.size(); ++i) out << " " << fixed(g.x[i], 10);
+    const GaitMeasures m = measure_gait(*problem.model, g.x, problem.params, g.period, problem.integrator);
+    out << " " << fixed(m.step_length, 6) << " " << fixed(m.speed, 6);
     out << "  " << fixed(g.stability.max_abs_multiplier, 5) << "  "
         << (g.stability.stable ? "yes" : "no") << "\n";
   }
