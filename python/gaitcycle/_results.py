@@ -40,6 +40,21 @@ def _complex(pairs):
     return a[:, 0] + 1j * a[:, 1]
 
 
+def _vectors(columns):
+    """The JSON's eigenvectors, one list of [re, im] pairs each -> (n, count) complex128,
+    column i the eigenvector of eigenvalue i (numpy.linalg.eig's layout)."""
+    return np.array([_complex(c) for c in columns], dtype=complex).T
+
+
+def _number(value):
+    """JSON number or null -> float (null: nan, for a model without a body)."""
+    return float("nan") if value is None else float(value)
+
+
+_MEASURES = ("step_length", "speed", "froude_number", "cost_of_transport",
+             "gravity_cost_of_transport")
+
+
 def _short(values, digits=7):
     return "[" + ", ".join(f"{v:.{digits}g}" for v in np.asarray(values).ravel()) + "]"
 
@@ -118,6 +133,13 @@ class Gait(_Result):
         phase_durations (ndarray or None): one per phase (ipopt and the search).
         multipliers (ndarray (n,), complex128): eigenvalues of the step map's Jacobian, by
             decreasing modulus (they include the structural zero along the flow).
+        eigenvectors (ndarray (n, n), complex128): column i a unit eigenvector of the
+            step map's Jacobian for multipliers[i].
+        step_length (float): distance along the slope advanced per step (per cycle for
+            K > 1), in leg lengths; speed (float): step_length / period; froude_number
+            (float): speed^2 / (g l); cost_of_transport (float): the mechanical cost of
+            transport (0: passive); gravity_cost_of_transport (float): gravity's work per
+            step / (weight x step_length), sin(gamma). nan for a model without a body.
         section_multipliers (ndarray (n-1,), complex128): of the map on the section.
         max_abs_multiplier (float), stable (bool): every multiplier strictly inside the
             unit circle.
@@ -136,8 +158,9 @@ class Gait(_Result):
     """
 
     __slots__ = ("converged", "status", "failure", "model", "params", "state_names",
-                 "fixed_point", "period", "phase_durations", "multipliers",
-                 "section_multipliers", "max_abs_multiplier", "stable", "residual",
+                 "fixed_point", "period", "phase_durations", "multipliers", "eigenvectors",
+                 "step_length", "speed", "froude_number", "cost_of_transport",
+                 "gravity_cost_of_transport", "section_multipliers", "max_abs_multiplier", "stable", "residual",
                  "feasibility", "solver", "solver_info", "warm_start", "note", "cycle_steps",
                  "section_states", "step_periods", "dP_dx")
 
@@ -160,7 +183,8 @@ class Gait(_Result):
         if not converged:
             last = j.get("last_iterate")
             self.fixed_point = _array(last) if last else None
-            for name in ("period", "phase_durations", "multipliers", "section_multipliers",
+            for name in ("period", "phase_durations", "multipliers", "eigenvectors",
+                         *_MEASURES, "section_multipliers",
                          "max_abs_multiplier", "stable", "residual", "feasibility",
                          "section_states", "step_periods"):
                 setattr(self, name, None)
@@ -169,6 +193,9 @@ class Gait(_Result):
         self.period = float(j["period"])
         self.phase_durations = _array(j["phase_durations"]) if "phase_durations" in j else None
         self.multipliers = _complex(j["eigenvalues"])
+        self.eigenvectors = _vectors(j["eigenvectors"])
+        for name in _MEASURES:
+            setattr(self, name, _number(j[name]))
         self.section_multipliers = _complex(j["section_eigenvalues"])
         self.max_abs_multiplier = float(j["max_abs_eigenvalue"])
         self.stable = bool(j["stable"])
@@ -391,11 +418,15 @@ class Bifurcation:
     Attributes: type ("fold", "period_doubling", "neimark_sacker"), cycle_steps (int: the
     branch's), parameter (float), fixed_point (ndarray), period (float), step_periods
     (ndarray), multipliers (ndarray complex128: of the map on the section),
-    max_abs_multiplier (float), stable (bool), feasibility (Feasibility or None).
+    max_abs_multiplier (float), stable (bool), feasibility (Feasibility or None);
+    eigenvectors (ndarray (n, n-1) complex128: column i for multipliers[i]) and the
+    measures as Gait's (step_length, speed, froude_number, cost_of_transport,
+    gravity_cost_of_transport).
     """
 
     __slots__ = ("type", "cycle_steps", "parameter", "fixed_point", "period", "step_periods",
-                 "multipliers", "max_abs_multiplier", "stable", "feasibility", "_json")
+                 "multipliers", "eigenvectors", "max_abs_multiplier", "stable", "feasibility",
+                 *_MEASURES, "_json")
 
     def __init__(self, j, cycle_steps):
         self._json = j
@@ -406,6 +437,9 @@ class Bifurcation:
         self.period = float(j["period"])
         self.step_periods = _array(j["step_periods"])
         self.multipliers = _complex(j["eigenvalues"])
+        self.eigenvectors = _vectors(j["eigenvectors"])
+        for name in _MEASURES:
+            setattr(self, name, _number(j[name]))
         self.max_abs_multiplier = float(j["max_abs_eigenvalue"])
         self.stable = bool(j["stable"])
         self.feasibility = _feasibility(j["feasibility"])
@@ -426,12 +460,16 @@ class Branch(_Result):
     parameter (ndarray (N,)): the continued parameter's values; fixed_points (ndarray
     (N, n)); period (ndarray (N,): of the k steps); step_periods (ndarray (N, k));
     multipliers (ndarray (N, n-1), complex128: of the k-step map on the section, by
-    modulus); max_abs_multiplier (ndarray (N,)); stable (ndarray (N,), bool); feasibility
-    (list of Feasibility or None); bifurcations (list of Bifurcation). len() is N.
+    modulus); eigenvectors (ndarray (N, n, n-1), complex128: [i, :, k] for
+    multipliers[i, k]); max_abs_multiplier (ndarray (N,)); stable (ndarray (N,), bool);
+    step_length, speed, froude_number, cost_of_transport, gravity_cost_of_transport
+    (ndarray (N,) each, as Gait's); feasibility (list of Feasibility or None);
+    bifurcations (list of Bifurcation). len() is N.
     """
 
     __slots__ = ("cycle_steps", "parameter", "fixed_points", "period", "step_periods",
-                 "multipliers", "max_abs_multiplier", "stable", "feasibility", "bifurcations")
+                 "multipliers", "eigenvectors", "max_abs_multiplier", "stable", "feasibility",
+                 "bifurcations", *_MEASURES)
 
     def __init__(self, j, state_dim):
         self._json = j
@@ -444,6 +482,10 @@ class Branch(_Result):
             -1, self.cycle_steps)
         self.multipliers = np.array([_complex(p["eigenvalues"]) for p in points],
                                     dtype=complex).reshape(-1, state_dim - 1)
+        self.eigenvectors = np.array([_vectors(p["eigenvectors"]) for p in points],
+                                     dtype=complex).reshape(-1, state_dim, state_dim - 1)
+        for name in _MEASURES:
+            setattr(self, name, _array([_number(p[name]) for p in points]))
         self.max_abs_multiplier = _array([p["max_abs_eigenvalue"] for p in points])
         self.stable = _array([p["stable"] for p in points], dtype=bool)
         self.feasibility = [_feasibility(p["feasibility"]) for p in points]

@@ -52,6 +52,32 @@ def test_problems_and_results_pickle(problem, gait):
     assert np.array_equal(g.fixed_point, gait.fixed_point) and g.to_dict() == gait.to_dict()
 
 
+def test_gait_measures_and_eigenvectors(gait):
+    # Point feet 2 sin(theta*) apart at heel strike; l = g = 1; passive on slope 0.009.
+    # The step ends at P(x*), x* to the residual; 2 sin has slope <= 2.
+    theta = gait.fixed_point[0]
+    assert gait.step_length == pytest.approx(2 * np.sin(theta), abs=4 * gait.residual)
+    assert gait.speed == pytest.approx(gait.step_length / gait.period, rel=1e-15)
+    assert gait.froude_number == pytest.approx(gait.speed ** 2, rel=1e-15)
+    assert gait.cost_of_transport == 0.0
+    assert gait.gravity_cost_of_transport == pytest.approx(np.sin(0.009), abs=1e-8)
+    # Columns are eigenvectors of dP_dx; the eigensolver's backward error is ~ n eps |J|.
+    n = len(gait.fixed_point)
+    assert gait.eigenvectors.shape == (n, n) and gait.eigenvectors.dtype == np.complex128
+    tol = 100 * n * np.finfo(float).eps * max(1.0, np.linalg.norm(gait.dP_dx))
+    for mu, v in zip(gait.multipliers, gait.eigenvectors.T):
+        assert np.linalg.norm(gait.dP_dx @ v - mu * v) <= tol
+
+
+def test_branch_measures_and_eigenvectors(simplest):
+    branch = gc.continue_(simplest, "gamma", 0.009, 0.0095).branches[0]
+    n = branch.fixed_points.shape[1]
+    assert branch.eigenvectors.shape == (len(branch), n, n - 1)
+    assert np.allclose(branch.gravity_cost_of_transport, np.sin(branch.parameter), atol=1e-8)
+    assert np.allclose(branch.step_length, 2 * np.sin(branch.fixed_points[:, 0]), atol=1e-10)
+    assert np.all(branch.cost_of_transport == 0.0)
+
+
 def test_models_lists_the_builtin_walkers():
     models = gc.models()
     assert set(models) == {"simplest", "compass", "curved", "flat", "kneed"}

@@ -29,6 +29,10 @@ def assert_gait_matches(gait, cli):
     assert gait.max_abs_multiplier == cli["max_abs_eigenvalue"]
     assert gait.stable == cli["stable"]
     assert gait.residual == cli["residual"]
+    for name in ("step_length", "speed", "froude_number", "cost_of_transport",
+                 "gravity_cost_of_transport"):
+        assert getattr(gait, name) == cli[name]
+    assert np.array_equal(gait.eigenvectors.T, np.array([complex_of(v) for v in cli["eigenvectors"]]))
     assert gait.solver == cli["solver"]["name"]
     assert gait.iterations == cli["solver"]["iterations"]
     if cli["feasibility"] is None:
