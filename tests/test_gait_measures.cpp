@@ -222,7 +222,8 @@ TEST(GaitMeasures, ContinuationPointsHaveThem) {
       EXPECT_NEAR(point["gravity_cost_of_transport"].get<double>(), std::sin(gamma), 1e-8);
       EXPECT_EQ(point["cost_of_transport"].get<double>(), 0.0);
       const Eigen::VectorXd x = vector_of(point["fixed_point"]);
-      // Points close to the corrector's tolerance (~1e-11 here); 2 sin has slope <= 2.
+      // The corrector closes each point to ~1e-15 here; 1e-10 is the bound of find's
+      // gaits (residual ~1e-11, 2 sin's slope <= 2) with room.
       EXPECT_NEAR(point["step_length"].get<double>(), 2 * std::sin(x[0]), 1e-10);
       pb.params[0] = gamma;
       // Continuation's eigenvalues are the section's: their eigenvectors are DP's too.
