@@ -75,10 +75,9 @@ Stability analyze_stability(const Eigen::MatrixXd& dP_dx, const Eigen::VectorXd&
   sorted_eigen_pairs(s.section_jacobian, s.section_multipliers, s.section_eigenvectors);
   // DP Q w = mu Q w + c f with DP f = 0, so DP Q w / mu is an eigenvector of DP (mu != 0).
   const Eigen::MatrixXcd Qw = Q * s.section_eigenvectors;
-  const Eigen::MatrixXcd DPQw = dP_dx * Qw;
+  s.section_eigenvectors = dP_dx * Qw;
   for (Eigen::Index i = 0; i < Qw.cols(); ++i)
-    s.section_eigenvectors.col(i) =
-        s.section_multipliers[i] != 0.0 ? Eigen::VectorXcd(DPQw.col(i)) : Eigen::VectorXcd(Qw.col(i));
+    if (s.section_multipliers[i] == 0.0) s.section_eigenvectors.col(i) = Qw.col(i);
   normalise_columns(s.section_eigenvectors);
   s.max_abs_multiplier = n > 1 ? std::abs(s.section_multipliers[0]) : 0.0;
   s.stable = s.max_abs_multiplier < 1.0;

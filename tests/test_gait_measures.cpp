@@ -16,6 +16,7 @@
 #include "gaitcycle/gait_measures.hpp"
 #include "gaitcycle/problem.hpp"
 #include "gaitcycle/simulation.hpp"
+#include "gaitcycle/stability.hpp"
 #include "gaitcycle/walkers/builtin_models.hpp"
 
 namespace gaitcycle::testing {
@@ -176,6 +177,25 @@ Eigen::MatrixXd step_jacobian(const Problem& pb, const Eigen::VectorXd& x) {
   const StepResult step = simulate_step(*pb.model, x, pb.params, pb.integrator, Sensitivity::kState);
   EXPECT_TRUE(step.completed()) << step.message;
   return step.dP_dx;
+}
+
+TEST(StabilityEigenvectors, FromTheFlowsBasisToo) {
+  // A map that kills the flow direction f, DP = A (I - f f^T / |f|^2), as a step map does;
+  // analyze_stability(dP_dx, f) is the route for states that do not complete a step.
+  Eigen::MatrixXd A(4, 4);
+  A << 0.3, -0.2, 0.5, 0.1, 0.7, 0.1, -0.4, 0.2, -0.1, 0.6, 0.2, -0.3, 0.4, 0.05, 0.3, 0.8;
+  const Eigen::Vector4d f(0.2, -0.5, 0.1, 0.3);
+  const Eigen::MatrixXd J = A * (Eigen::Matrix4d::Identity() - f * f.transpose() / f.squaredNorm());
+  const Stability s = analyze_stability(J, f);
+  const double tol = 100 * 4 * kEps * J.norm();  // the eigensolver's backward error, as below
+  const Eigen::MatrixXcd Jc = J.cast<std::complex<double>>();
+  for (Eigen::Index i = 0; i < 4; ++i)
+    EXPECT_LE((Jc * s.eigenvectors.col(i) - s.multipliers[i] * s.eigenvectors.col(i)).norm(), tol) << i;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    EXPECT_NEAR(s.section_eigenvectors.col(i).norm(), 1.0, 1e-14);
+    EXPECT_LE((Jc * s.section_eigenvectors.col(i) - s.section_multipliers[i] * s.section_eigenvectors.col(i)).norm(),
+              tol) << i;
+  }
 }
 
 TEST(GaitMeasures, EigenvectorsOfEveryWalkersMultipliers) {
