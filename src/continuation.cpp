@@ -47,6 +47,7 @@ BranchPoint branch_point_from_step(const HybridModel& model, const Eigen::Vector
     b.multipliers = s.section_multipliers;
     b.max_abs_multiplier = s.max_abs_multiplier;
     b.stable = s.stable;
+    b.eigenvectors = s.section_eigenvectors;
   }
   return b;
 }
@@ -267,8 +268,10 @@ ContinuationResult continue_gait(std::shared_ptr<const HybridModel> base,
   // A point as reported: with its feasibility when asked (a bifurcation's too).
   auto reported = [&](const Eigen::VectorXd& y) {
     BranchPoint b = branch.point(y);
-    if (options.assess_feasibility)
+    if (options.assess_feasibility) {
       b.feasibility = assess_feasibility(*model, b.x, branch.params(b.parameter), b.period, integrator);
+      b.measures = measure_gait(*model, b.x, branch.params(b.parameter), b.period, integrator);
+    }
     return b;
   };
   auto record = [&](const Eigen::VectorXd& y) { result.points.push_back(reported(y)); };

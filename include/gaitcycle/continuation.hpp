@@ -25,6 +25,7 @@
 
 #include "gaitcycle/errors.hpp"
 #include "gaitcycle/feasibility.hpp"
+#include "gaitcycle/gait_measures.hpp"
 #include "gaitcycle/hybrid_model.hpp"
 #include "gaitcycle/newton.hpp"
 #include "gaitcycle/simulation.hpp"
@@ -52,8 +53,9 @@ struct ContinuationOptions {
   double tolerance = 1e-11;  ///< max |P(x) - x| at a branch point
   bool locate_bifurcations = true;  ///< locate folds, period doublings, Neimark-Sacker points
   int cycle_steps = 1;       ///< follow a period-k gait (k-step map)
-  /// Assess each point's feasibility (BranchPoint::feasibility) as it is found: a step
-  /// simulation per point, so a stop request (polled between points) also bounds it.
+  /// Assess each point's feasibility and gait measures (BranchPoint::feasibility, measures)
+  /// as it is found: step simulations per point, so a stop request (polled between points)
+  /// also bounds them, and a report written after a stop costs no more steps.
   bool assess_feasibility = false;
   /// Wall-clock limit of one branch: past it the branch ends (ContinuationStatus::kTimeLimit)
   /// with the points computed. A shipped problem's branch takes well under a second.
@@ -77,8 +79,12 @@ struct BranchPoint {
   Eigen::VectorXcd multipliers;        ///< of the k-step map on the section, by modulus
   double max_abs_multiplier = 0.0;     ///< largest |multiplier|
   bool stable = false;                 ///< every multiplier strictly inside the unit circle
-  /// Set when ContinuationOptions::assess_feasibility asked for it.
+  /// The multipliers' eigenvectors on the section, a column each (Stability's
+  /// section_eigenvectors); empty if the step did not complete.
+  Eigen::MatrixXcd eigenvectors;
+  /// Set when ContinuationOptions::assess_feasibility asked for them.
   std::optional<Feasibility> feasibility;
+  std::optional<GaitMeasures> measures;
 };
 
 /// Which multiplier crosses the unit circle.

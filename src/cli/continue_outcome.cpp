@@ -33,12 +33,8 @@ nlohmann::ordered_json point_json(const HybridModel& model, Eigen::VectorXd p, i
       {"parameter", b.parameter},
       {"fixed_point", std::vector<double>(b.x.data(), b.x.data() + b.x.size())},
       {"period", b.period}};
-  j.update(measures_json(model, b.x, b.period, p, integrator));
-  // The branch keeps the multipliers only: the eigenvectors come from the point's step map.
-  const StepResult step = simulate_step(model, b.x, p, integrator, Sensitivity::kState);
-  const Eigen::MatrixXcd vectors =
-      step.completed() ? analyze_stability_on_section(step.dP_dx, step.section_basis).section_eigenvectors
-                       : Eigen::MatrixXcd();
+  j.update(b.measures ? measures_json(*b.measures) : measures_json(model, b.x, b.period, p, integrator));
+  const Eigen::MatrixXcd& vectors = b.eigenvectors;
   j.update(nlohmann::ordered_json{
       {"step_periods", b.step_periods},
       {"eigenvalues", complex_pairs_json(b.multipliers)},

@@ -134,7 +134,10 @@ nlohmann::ordered_json complex_columns_json(const Eigen::MatrixXcd& vectors) {
 nlohmann::ordered_json measures_json(const HybridModel& model, const Eigen::VectorXd& x,
                                      double period, const Eigen::VectorXd& p,
                                      const IntegratorOptions& integrator) {
-  const GaitMeasures m = measure_gait(model, x, p, period, integrator);
+  return measures_json(measure_gait(model, x, p, period, integrator));
+}
+
+nlohmann::ordered_json measures_json(const GaitMeasures& m) {
   return {{"step_length", finite_or_null(m.step_length)},
           {"speed", finite_or_null(m.speed)},
           {"froude_number", finite_or_null(m.froude_number)},

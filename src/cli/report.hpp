@@ -6,6 +6,7 @@
 
 #include "found_gait.hpp"
 #include "gaitcycle/feasibility.hpp"
+#include "gaitcycle/gait_measures.hpp"
 #include "gaitcycle/gait_search.hpp"
 #include "gaitcycle/problem.hpp"
 #include "gaitcycle/simulation.hpp"
@@ -27,6 +28,7 @@ nlohmann::ordered_json complex_pairs_json(const Eigen::VectorXcd& values);
 nlohmann::ordered_json complex_columns_json(const Eigen::MatrixXcd& vectors);
 /// The gait's step_length, speed, froude_number, cost_of_transport and
 /// gravity_cost_of_transport (gait_measures.hpp; null where the model has no body).
+nlohmann::ordered_json measures_json(const GaitMeasures& measures);
 nlohmann::ordered_json measures_json(const HybridModel& model, const Eigen::VectorXd& x,
                                      double period, const Eigen::VectorXd& p,
                                      const IntegratorOptions& integrator);
