@@ -14,21 +14,35 @@ namespace {
 struct Sample {
   double time;
   double height;
+  int phase;
 };
 
+// The minimum of the parabola through three samples of one phase (distinct times), kept
+// inside their bracket: the vertex of the interpolating quadratic (Newton's divided
+// differences).
+double parabola_minimum(const Sample& a, const Sample& b, const Sample& c) {
+  const double d_ab = (b.height - a.height) / (b.time - a.time);
+  const double d_bc = (c.height - b.height) / (c.time - b.time);
+  const double curvature = (d_bc - d_ab) / (c.time - a.time);
+  if (!(curvature > 0)) return b.height;
+  const double t = std::clamp(0.5 * (a.time + b.time) - d_ab / (2 * curvature), a.time, c.time);
+  return a.height + (t - a.time) * (d_ab + curvature * (t - b.time));
+}
+
 // Lowest interior local minimum of the swing foot's height in one base step (samples in
-// time order, ends excluded), refined by the parabola through the three samples; and the
-// time spent below the slope (linear interpolation between samples).
+// time order, ends excluded), refined by a parabola where the three samples lie in one
+// phase; at a phase end the height has a kink (the stance foot's impact changes the
+// rates), so the minimum there is the sample at the event itself. And the time spent
+// below the slope (linear interpolation between samples).
 void swing_clearance(const std::vector<Sample>& s, double& lowest, double& below) {
   // Rounding leaves the height at +-1e-16 where the foot touches at the ends.
   constexpr double kTouching = 1e-12;
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    const double a = s[i - 1].height, b = s[i].height, c = s[i + 1].height;
-    if (a > b && b <= c) {
-      const double curvature = a - 2 * b + c;
-      const double refined = curvature > 0 ? b - (c - a) * (c - a) / (8 * curvature) : b;
-      lowest = std::min(lowest, refined);
-    }
+    const Sample &a = s[i - 1], &b = s[i], &c = s[i + 1];
+    if (!(a.height > b.height && b.height <= c.height)) continue;
+    const bool smooth = a.phase == b.phase && b.phase == c.phase && a.time < b.time &&
+                        b.time < c.time;
+    lowest = std::min(lowest, smooth ? parabola_minimum(a, b, c) : b.height);
   }
   for (std::size_t i = 1; i < s.size(); ++i) {
     const double a = s[i - 1].height, b = s[i].height, dt = s[i].time - s[i - 1].time;
@@ -74,7 +88,7 @@ Feasibility assess_feasibility(const HybridModel& model, const Eigen::VectorXd& 
     f.min_normal_force = std::min(f.min_normal_force, normal);
     f.max_friction_ratio = std::max(f.max_friction_ratio,
                                     normal > 0 ? std::abs(tangential / normal) : inf);
-    heights.push_back({s.time, b.swing_foot_height});
+    heights.push_back({s.time, b.swing_foot_height, s.phase});
   };
   IntegratorOptions sampling = integrator;
   sampling.output_dt = period / kFeasibilitySamples;
