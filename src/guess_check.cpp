@@ -1,12 +1,36 @@
 #include "gaitcycle/guess_check.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "format.hpp"
+#include "gaitcycle/repeated_step_model.hpp"
 
 namespace gaitcycle {
+namespace {
+
+// Max-norm distance from x0 to the answer's gait: for a cycle of a RepeatedStepModel, to
+// the nearest of its base steps' starts (a cycle is the same gait whichever step it starts
+// from); else to x_star.
+double distance_to_gait(const HybridModel& model, const Eigen::VectorXd& x0,
+                        const Eigen::VectorXd& x_star, const Eigen::VectorXd& p,
+                        const IntegratorOptions& integrator) {
+  double distance = (x_star - x0).lpNorm<Eigen::Infinity>();
+  const auto* cycle = dynamic_cast<const RepeatedStepModel*>(&model);
+  if (!cycle) return distance;
+  Eigen::VectorXd x = x_star;
+  for (int shift = 1; shift < cycle->steps(); ++shift) {
+    const StepResult step = simulate_step(cycle->base(), x, p, integrator);
+    if (!step.completed()) break;
+    x = step.x_end;
+    distance = std::min(distance, (x - x0).lpNorm<Eigen::Infinity>());
+  }
+  return distance;
+}
+
+}  // namespace
 
 GuessComparison compare_with_guess(const HybridModel& model, const Eigen::VectorXd& x0,
                                    const Eigen::VectorXd& x_star, double period_star,
@@ -14,7 +38,7 @@ GuessComparison compare_with_guess(const HybridModel& model, const Eigen::Vector
                                    const IntegratorOptions& integrator) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   GuessComparison c;
-  c.distance = (x_star - x0).lpNorm<Eigen::Infinity>();
+  c.distance = distance_to_gait(model, x0, x_star, p, integrator);
   c.expected = kNaN;
   c.guess_defect = kNaN;
   const StepResult step = simulate_step(model, x0, p, integrator, Sensitivity::kState);

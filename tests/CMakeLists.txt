@@ -30,6 +30,7 @@ add_executable(gaitcycle_tests
   test_interrupts.cpp
   test_output_files.cpp
   test_limits.cpp
+  test_guess_check.cpp
   test_swing_clearance.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.

@@ -16,7 +16,8 @@ namespace gaitcycle {
 
 /// The answer's distance from the guess, against what the guess's defect predicts.
 struct GuessComparison {
-  double distance = 0.0;  ///< max |x* - x0|
+  /// max |x* - x0|; for a RepeatedStepModel's cycle, to the nearest of its K steps' starts
+  double distance = 0.0;
   /// Max-norm length of one Newton step from the guess; NaN when the guess does not
   /// complete a step (or DP - I is singular there), so that nothing is predicted.
   double expected = 0.0;
