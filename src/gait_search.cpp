@@ -118,6 +118,41 @@ class Defect {
   std::exception_ptr model_error_;
 };
 
+// Whether there is a region to search: the box the user gave, else the model's own, else
+// its static box (region_of makes it).
+bool has_region(const HybridModel& model, const SearchOptions& options) {
+  const ModelInfo& info = model.info();
+  const auto n = static_cast<std::size_t>(info.state_dim());
+  if (!options.lower.empty() || model.search_dimension() == 0)
+    return (options.lower.empty() ? info.search_lower : options.lower).size() == n &&
+           (options.upper.empty() ? info.search_upper : options.upper).size() == n;
+  return true;
+}
+
+SearchSpace region_of(const HybridModel& model, const Eigen::VectorXd& p, const SearchOptions& options) {
+  if (options.lower.empty() && model.search_dimension() > 0) return SearchSpace(model, p);
+  const ModelInfo& info = model.info();
+  return SearchSpace(model, p, options.lower.empty() ? info.search_lower : options.lower,
+                     options.upper.empty() ? info.search_upper : options.upper);
+}
+
+// Whether any point of the region maps to a state: its centre, else the first 64 Sobol
+// points (a region with states fills a good part of the cube).
+bool holds_states(const SearchSpace& space) {
+  const int d = space.dimension();
+  Eigen::VectorXd x;
+  const std::vector<double> centre(d, 0.5);
+  if (d == 0 || space.state(centre.data(), x)) return true;
+  boost::random::sobol probe(static_cast<std::size_t>(d));
+  const double scale = std::ldexp(1.0, -64);
+  for (int s = 0; s < 64; ++s) {
+    std::vector<double> u(d);
+    for (int i = 0; i < d; ++i) u[i] = static_cast<double>(probe()) * scale;
+    if (space.state(u.data(), x)) return true;
+  }
+  return false;
+}
+
 double nlopt_objective(unsigned, const double* z, double*, void* data) {
   return static_cast<Defect*>(data)->from_nlopt(z);
 }
@@ -197,6 +232,13 @@ void SearchOptions::validate(int state_dim) const {
   check("search.max_seconds", max_seconds, limits::kMaxSeconds);
 }
 
+bool search_region_holds_states(const HybridModel& model, const Eigen::VectorXd& p,
+                                const SearchOptions& options) {
+  check_dimensions(model, Eigen::VectorXd::Zero(model.info().state_dim()), p, "search");
+  if (!has_region(model, options)) return true;
+  return holds_states(region_of(model, p, options));
+}
+
 SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
                             const SearchOptions& options, const ShootingOptions& polish,
                             const IntegratorOptions& integrator) {
@@ -205,14 +247,10 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
   options.validate(n);
   integrator.validate();
   check_dimensions(model, Eigen::VectorXd::Zero(n), p, "search");
-  // The region: the box the user gave, else the model's own, else its static box.
-  const bool own_region = options.lower.empty() && model.search_dimension() > 0;
-  std::vector<double> lower = options.lower.empty() ? info.search_lower : options.lower;
-  std::vector<double> upper = options.upper.empty() ? info.search_upper : options.upper;
-  if (!own_region && (static_cast<int>(lower.size()) != n || static_cast<int>(upper.size()) != n))
+  if (!has_region(model, options))
     throw InvalidInput("model '" + info.name +
                        "' has no default search region: give search.lower and search.upper");
-  const SearchSpace space = own_region ? SearchSpace(model, p) : SearchSpace(model, p, lower, upper);
+  const SearchSpace space = region_of(model, p, options);
   const int d = space.dimension();
   const std::vector<double> unit_lower(d, 0.0), unit_upper(d, 1.0);
   const auto start = std::chrono::steady_clock::now();
@@ -227,28 +265,11 @@ SearchResult find_all_gaits(const HybridModel& model, const Eigen::VectorXd& p,
       result.time_limit_reached = true;
     return result.interrupted || result.time_limit_reached;
   };
-  {
-    // A region without states (the walkers' at a level or uphill slope, where the slope
-    // supplies no energy) holds no gait: say so instead of searching nothing.
-    Eigen::VectorXd x;
-    const std::vector<double> centre(d, 0.5);
-    if (d > 0 && !space.state(centre.data(), x)) {
-      boost::random::sobol probe(static_cast<std::size_t>(d));
-      bool any = false;
-      const double scale = std::ldexp(1.0, -64);
-      for (int s = 0; s < 64 && !any; ++s) {
-        std::vector<double> u(d);
-        for (int i = 0; i < d; ++i) u[i] = static_cast<double>(probe()) * scale;
-        any = space.state(u.data(), x);
-      }
-      if (!any) {
-        result.message = "no period-one gait found: the search region holds no state at these "
-                         "parameters (for the walkers: a level or uphill slope, where no passive "
-                         "gait exists)";
-        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-      }
-    }
+  // A region without states holds no gait: say so instead of searching nothing.
+  if (!holds_states(space)) {
+    result.message = kEmptySearchRegion;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
   }
 
   // Local minima (or, for CRS2, its best point) to polish, with their defects and whether

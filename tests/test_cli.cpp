@@ -87,7 +87,10 @@ TEST(Cli, FindAllWithoutAGuess) {
   const CliRun uphill = run("find " + file + " --all --set gamma=-0.01");
   EXPECT_EQ(uphill.exit_code, 1);
   EXPECT_EQ(uphill.out, "");
-  EXPECT_NE(uphill.err.find("no period-one gait found: the search region holds no state"), std::string::npos) << uphill.err;
+  EXPECT_NE(uphill.err.find("no gait: " + file + ": no passive gait exists at these parameters "
+                            "(for the walkers: a level or uphill slope"),
+            std::string::npos)
+      << uphill.err;
 }
 
 TEST(Cli, ContinueFollowsTheCascade) {
@@ -123,6 +126,62 @@ TEST(Cli, ContinueTableTwoAndFlags) {
                "--param = \"slope\": must be one of gamma");
   expect_error("continue " + problem("simplest.json") + " --param gamma --from 0.009 --to 0.01 --method euler",
                2, "--method = \"euler\": must be one of arclength or natural");
+}
+
+TEST(Cli, NoGaitOnALevelOrUphillSlopeSaysWhatItMeansFirst) {
+  // The guess's routes fail there too: what that means comes first, their internals after.
+  const std::string file = problem("simplest.json");
+  for (const char* slope : {"-0.01", "0"})
+    for (const char* solver : {"ipopt", "newton"}) {
+      const std::string args = std::string("find ") + file + " --set gamma=" + slope + " --solver " + solver;
+      const CliRun r = run(args);
+      EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.err;
+      EXPECT_EQ(lines(r.err), 1) << r.err;
+      EXPECT_EQ(r.err.rfind("gaitcycle find: no gait: " + file +
+                                ": no passive gait exists at these parameters (for the walkers: a "
+                                "level or uphill slope, which supplies no energy)",
+                            0),
+                0u)
+          << r.err;
+      EXPECT_NE(r.err.find("; what the solvers said: " + std::string(solver) + " "), std::string::npos)
+          << r.err;
+    }
+}
+
+TEST(Cli, GuessOffTheSectionIsProjectedOntoItAndTheNoteSaysSo) {
+  // phi = 0.5 is off the simplest walker's section (phi = 2 theta_st = 0.4 there).
+  const std::string base = "find " + problem("simplest.json") + " --json --state ";
+  const CliRun off = run(base + "0.2,0.5,-0.2,-0.016");
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  const auto j = nlohmann::json::parse(off.out);
+  ASSERT_TRUE(j.contains("note")) << off.out;
+  EXPECT_NE(j["note"].get<std::string>().find(
+                "the guess (--state) is off the model's section: phi 0.5 projected to 0.4"),
+            std::string::npos)
+      << j["note"];
+  EXPECT_NEAR(j["fixed_point"][0].get<double>(), 0.20031090049483, 1e-8);  // the long gait
+  // The distance is from the projected guess: phi 0.4 against the gait's 0.40062.
+  EXPECT_LT(j["warm_start"]["distance"].get<double>(), 0.01);
+  // On the section: nothing to say.
+  const CliRun on = run(base + "0.2,0.4,-0.2,-0.016");
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  EXPECT_FALSE(nlohmann::json::parse(on.out).contains("note")) << on.out;
+}
+
+TEST(Cli, PeriodKNoteHasALinePerRoute) {
+  // At slope 0.018 from the default guess the direct 4-step solve and Newton fail; the
+  // cascade reaches the period-4 gait (CliTrust.PeriodKGaitsFromTheDefaultProblemDownTheCascade).
+  const CliRun r = run("find " + problem("simplest.json") + " --set gamma=0.018 --cycle-steps 4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t at = r.out.find("note: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::istringstream note(r.out.substr(at));
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(note, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u) << r.out;
+  EXPECT_EQ(rows[0].rfind("note: the direct 4-step ipopt solve failed (", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("  Newton on the 4-step map: ", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("  so reached by hand: period-one gait at gamma = 0.009", 0), 0u) << rows[2];
 }
 
 TEST(Cli, FindPeriodTwoGait) {

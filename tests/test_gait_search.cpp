@@ -95,7 +95,10 @@ TEST(GaitSearch, NoGaitUphill) {
   // the walkers' search region is empty there (it scales with the energy supplied).
   const SearchResult r = search("simplest", vec({-0.01}));
   EXPECT_TRUE(r.gaits.empty());
-  EXPECT_EQ(r.message.rfind("no period-one gait found: the search region holds no state", 0), 0u)
+  EXPECT_EQ(r.message.rfind("no passive gait exists at these parameters (for the walkers: a level "
+                            "or uphill slope",
+                            0),
+            0u)
       << r.message;
   // In a box the user gives, the search does look (and still finds nothing).
   SearchOptions box;

@@ -93,6 +93,18 @@ struct SearchResult {
   bool time_limit_reached = false;
 };
 
+/// What a search region without states means, first in words for people (the built-in
+/// walkers' regions are empty where the slope supplies no energy).
+inline constexpr const char* kEmptySearchRegion =
+    "no passive gait exists at these parameters (for the walkers: a level or uphill slope, "
+    "which supplies no energy): the search region holds no state";
+
+/// Whether the search region of `options` (the box given, else the model's own, else its
+/// static box) holds any section state at parameters p (size m); true when the model has
+/// no region (nothing is known). Throws InvalidInput on a p of the wrong size.
+bool search_region_holds_states(const HybridModel& model, const Eigen::VectorXd& p,
+                                const SearchOptions& options);
+
 /// Every period-one gait of `model` at parameters `p` (size m) in the box of `options`
 /// (see the file's description); each candidate is polished by
 /// solve_gait_multiple_shooting() with `polish`. Deterministic for a given seed, also when

@@ -38,7 +38,12 @@ int report_gait(const Problem& problem, const FindOutcome& out, const FindArgs& 
   } else {
     print_gait(std::cout, shown, gait, out.stability);
     if (!out.trailer.empty()) std::cout << out.trailer << "\n";
-    if (!out.note.empty()) std::cout << "note: " << out.note << "\n";
+    if (!out.note.empty()) {  // a note's lines, the later ones indented under the first
+      std::string note = out.note;
+      for (std::size_t i = 0; (i = note.find('\n', i)) != std::string::npos; i += 3)
+        note.replace(i, 1, "\n  ");
+      std::cout << "note: " << note << "\n";
+    }
   }
   return kExitOk;
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "format.hpp"
 #include "gaitcycle/cascade.hpp"
@@ -35,6 +37,13 @@ std::string single_changed_parameter(const Problem& problem, const Eigen::Vector
   return *count == 1 ? name : std::string();
 }
 
+// The routes' outcomes as one line (a failure's) or as lines (a note's).
+std::string joined(const std::vector<std::string>& parts, const char* separator) {
+  std::string text;
+  for (const std::string& part : parts) text += (text.empty() ? "" : separator) + part;
+  return text;
+}
+
 // Polishes a K-step fixed point found by another route with the solver asked for; if
 // Ipopt does not confirm it, Newton's verified answer is returned and the note says so.
 FoundGait polish(const Problem& problem, const HybridModel& base, const Eigen::VectorXd& x, int k,
@@ -44,7 +53,7 @@ FoundGait polish(const Problem& problem, const HybridModel& base, const Eigen::V
   if (solver == "ipopt") {
     FoundGait newton = solve_newton(problem, x);
     if (newton.converged && minimal_period_of(problem, base, newton, k) == k) {
-      note += "; ipopt did not confirm it (" + gait.status + ": " + gait.message +
+      note += "\nipopt did not confirm it (" + gait.status + ": " + gait.message +
               "), so the answer is Newton's";
       return newton;
     }
@@ -67,7 +76,7 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
 
   // 1. The direct K-step solve from the guess.
   FoundGait direct = solve_with(args.solver, problem, guess.state, period);
-  std::string why;
+  std::vector<std::string> tried;  // what each route gave, in order
   if (direct.converged) {
     const int d = minimal_period_of(problem, *base, direct, k);
     if (d == k) {
@@ -78,31 +87,32 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
       answer.note = c.note;
       return answer;
     }
-    why = "the direct " + std::to_string(k) + "-step " + args.solver +
-          " solve landed on a period-" + std::to_string(d) + " gait traversed " +
-          std::to_string(k / d) + " times";
+    tried.push_back("the direct " + std::to_string(k) + "-step " + args.solver +
+                    " solve landed on a period-" + std::to_string(d) + " gait traversed " +
+                    std::to_string(k / d) + " times");
   } else {
-    why = "the direct " + std::to_string(k) + "-step " + args.solver + " solve failed (" +
-          direct.status + ": " + direct.message + ")";
+    tried.push_back("the direct " + std::to_string(k) + "-step " + args.solver +
+                    " solve failed (" + direct.status + ": " + direct.message + ")");
   }
 
   // 2. Newton on the K-step map, restarting along the flip direction of a lower-period
   // gait it lands on.
   const FixedPointResult flip =
       find_period_k_gait(base, guess.state, problem.params, k, problem.newton, problem.integrator);
+  tried.push_back("Newton on the " + std::to_string(k) + "-step map: " + flip.message);
   if (flip.converged()) {
-    answer.note = why + "; Newton on the " + std::to_string(k) + "-step map: " + flip.message;
+    answer.note = joined(tried, "\n");
     answer.gait = polish(problem, *base, flip.x, k, args.solver, answer.note);
     answer.ok = answer.gait.converged;
     if (answer.ok) return answer;
   }
-  why += "; Newton on the " + std::to_string(k) + "-step map: " + flip.message;
 
   // 3. By hand: the period-one gait where the guess belongs, down the doubling cascade.
   int changed = 0;
   const std::string parameter = single_changed_parameter(problem, guess.params, &changed);
   if (parameter.empty()) {
-    answer.failure = why + "; the doubling-cascade route needs the guess to belong to other "
+    answer.failure = joined(tried, "; ") +
+                     "; the doubling-cascade route needs the guess to belong to other "
                      "parameters than the run's in exactly one parameter (" +
                      std::to_string(changed) +
                      " differ): give guess.state at a parameter before the doublings and "
@@ -119,14 +129,16 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
   const CascadeRoute route = reach_period_k_by_cascade(base, guess.state, guess.params, parameter,
                                                        target, k, options, problem.integrator);
   if (!route.ok) {
-    answer.failure = why + "; by the doubling cascade: " + route.message;
+    answer.failure = joined(tried, "; ") + "; by the doubling cascade: " + route.message;
     return answer;
   }
-  answer.note = why + "; so reached by hand: " + route.message;
+  tried.push_back("so reached by hand: " + route.message);
+  answer.note = joined(tried, "\n");
   answer.gait = polish(problem, *base, route.x, k, args.solver, answer.note);
   answer.ok = answer.gait.converged;
   if (!answer.ok)
-    answer.failure = answer.note + "; the cascade's gait did not polish: " + answer.gait.message;
+    answer.failure =
+        joined(tried, "; ") + "; the cascade's gait did not polish: " + answer.gait.message;
   return answer;
 }
 

@@ -45,6 +45,23 @@ Json cycle_json(const RepeatedStepModel& cycle, const Eigen::VectorXd& x, const 
   return {{"cycle_steps", cycle.steps()}, {"section_states", states}, {"step_periods", b.step_periods}};
 }
 
+// Lines of a note (FindOutcome::note), the empty ones left out.
+std::string note_lines(const std::string& first, const std::string& second) {
+  if (first.empty() || second.empty()) return first + second;
+  return first + "\n" + second;
+}
+
+// A solver's failure, after what it means where the parameters leave no gait (the model's
+// search region holds no state) and with the guess's projection onto the section.
+std::string solve_failure(const Problem& problem, const std::string& solvers,
+                          const std::string& section_note = "") {
+  std::string why = solvers;
+  if (!search_region_holds_states(*problem.model, problem.params, problem.search))
+    why = std::string(kEmptySearchRegion) + "; what the solvers said: " + why;
+  if (!section_note.empty()) why += "; " + section_note;
+  return why;
+}
+
 FindOutcome failed(std::string why, std::optional<FoundGait> gait = std::nullopt) {
   FindOutcome out;
   out.failure = std::move(why);
@@ -74,11 +91,11 @@ FindOutcome find_cycle(const Problem& problem, const FindRequest& request) {
   Problem cycle_problem = problem;
   cycle_problem.model = cycle;
   const CycleAnswer answer = find_period_k(cycle_problem, *cycle, base, guess, request);
-  if (!answer.ok) return failed(answer.failure);
+  if (!answer.ok) return failed(solve_failure(problem, answer.failure, guess.section_note));
   Json extra = cycle_json(*cycle, answer.gait.x, problem.params, problem.integrator);
   extra["model"] = base->info().name;
   const std::string k = std::to_string(request.cycle_steps);
-  return succeeded(cycle, answer.gait, extra, answer.note,
+  return succeeded(cycle, answer.gait, extra, note_lines(guess.section_note, answer.note),
                    "(the fixed point is the first of the " + k +
                        " section states; the multipliers are those of the " + k + "-step map)");
 }
@@ -116,20 +133,24 @@ FindOutcome find_by_ivp(const Problem& problem, const FindRequest& request) {
   const Json warm = {{"name", "ivp"},          {"ok", ivp.ok},
                      {"message", ivp.message}, {"events", ivp.events},
                      {"last_cycle", ivp.last_cycle}, {"settling", ivp.settling}};
-  if (!ivp.ok) return failed(ivp.message);
+  if (!ivp.ok) return failed(solve_failure(problem, ivp.message));
   // The paper's route ends in its bvp4c solve: the square problem from the settled state,
   // not anchored to it (pi is bvp4c's starting period, not a period asked for).
   Problem square = problem;
   square.shooting.anchor_to_guess = false;
   const FoundGait gait = solve_with(request.solver, square, ivp.state, ivp.period);
-  if (!gait.converged) return failed(gait.solver + " " + gait.status + ": " + gait.message, gait);
+  if (!gait.converged)
+    return failed(solve_failure(problem, gait.solver + " " + gait.status + ": " + gait.message), gait);
   return succeeded(problem.model, gait, {{"warm_start", warm}}, "", "warm start: " + ivp.message);
 }
 
 FindOutcome find_from_guess(const Problem& problem, const FindRequest& request) {
   const UserGuess guess = user_guess(problem, request.state, request.period);
   const FoundGait gait = solve_with(request.solver, problem, guess.state, guess.period);
-  if (!gait.converged) return failed(gait.solver + " " + gait.status + ": " + gait.message, gait);
+  if (!gait.converged)
+    return failed(solve_failure(problem, gait.solver + " " + gait.status + ": " + gait.message,
+                                guess.section_note),
+                  gait);
   const GuessComparison check = compare_with_guess(*problem.model, guess.state, gait.x, gait.period,
                                                    problem.params, guess.period, problem.integrator);
   Json warm = {{"name", "guess"},
@@ -138,7 +159,8 @@ FindOutcome find_from_guess(const Problem& problem, const FindRequest& request) 
                {"expected_distance", check.expected},
                {"guess_defect", check.guess_defect}};
   if (guess.period) warm["period"] = *guess.period;
-  return succeeded(problem.model, gait, {{"warm_start", warm}}, check.note);
+  return succeeded(problem.model, gait, {{"warm_start", warm}},
+                   note_lines(guess.section_note, check.note));
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ struct FindOutcome {
   std::shared_ptr<const HybridModel> model;
   Stability stability;                 ///< the gait's
   nlohmann::ordered_json extra;        ///< members after the gait's own in its JSON
-  std::string note;                    ///< what the answer's route or guess calls for
+  std::string note;                    ///< what the answer's route or guess calls for, in lines
   std::string trailer;                 ///< the text report's last line, if any
   std::optional<SearchResult> search;  ///< when the search ran (`all`, or its warm start)
   nlohmann::ordered_json search_warm;  ///< the search as a warm start (JSON), when it ran

@@ -1,9 +1,48 @@
 #include "user_guess.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "echo.hpp"
+#include "format.hpp"
 #include "gaitcycle/errors.hpp"
 
 namespace gaitcycle::cli {
+namespace {
+
+// A coordinate this close to its section value is on the section: a state typed with ten
+// significant digits, or written by gaitcycle itself, is within it.
+constexpr double kOnSection = 1e-9;
+
+std::string state_text(const Eigen::VectorXd& x) {
+  std::string text;
+  for (Eigen::Index i = 0; i < x.size(); ++i) text += (i ? "," : "") + format_number(x[i]);
+  return text;
+}
+
+// Moves `guess.state` onto the model's section at the run's parameters (where it is
+// solved); says which coordinates moved.
+void project_onto_section(const Problem& problem, UserGuess& guess) {
+  const ModelInfo& info = problem.model->info();
+  Eigen::VectorXd x = guess.state;
+  const std::string field =
+      guess.origin == "--state" ? "--state" : echo_path(problem.source) + ": guess.state";
+  if (!problem.model->complete_section_state(x.data(), problem.params.data()) || !x.allFinite())
+    throw InvalidInput(field + " = " + echo_plain(state_text(guess.state), kEchoLimit) +
+                       ": off the model's section, and no section state has its free "
+                       "coordinates (accepted: a state just after heel strike)");
+  std::string moved;
+  for (int i : info.section_dependent)
+    if (std::abs(x[i] - guess.state[i]) > kOnSection * std::max(1.0, std::abs(x[i])))
+      moved += (moved.empty() ? "" : ", ") + info.state_names[i] + " " +
+               format_number(guess.state[i]) + " projected to " + format_number(x[i]);
+  if (!moved.empty())
+    guess.section_note = "the guess (" + guess.origin + ") is off the model's section: " + moved +
+                         " (the section fixes it from the other coordinates)";
+  guess.state = x;
+}
+
+}  // namespace
 
 UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd>& state,
                      std::optional<double> period) {
@@ -24,6 +63,7 @@ UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd
                        std::to_string(n) + " numbers, the state just after heel strike)");
   }
   if (period) guess.period = *period;
+  project_onto_section(problem, guess);
   return guess;
 }
 

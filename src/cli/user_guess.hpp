@@ -17,10 +17,15 @@ struct UserGuess {
   std::optional<double> period;  ///< asked for; otherwise the guess's own simulated step
   Eigen::VectorXd params;        ///< where the guess belongs
   std::string origin;            ///< "--state" or "guess.state"
+  /// Empty, or how the state given was moved onto the model's section (its dependent
+  /// coordinates completed from the others), for the answer's note.
+  std::string section_note;
 };
 
 /// `state` is --state (of the model's size, checked by its parser), `period` --period
-/// (> 0, checked likewise). Throws InvalidInput when there is no guess at all.
+/// (> 0, checked likewise). A state off the model's section is projected onto it
+/// (HybridModel::complete_section_state) and section_note says so. Throws InvalidInput when
+/// there is no guess at all, or when no section state has the guess's free coordinates.
 UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd>& state,
                      std::optional<double> period);
 
