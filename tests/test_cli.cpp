@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -182,6 +183,16 @@ TEST(Cli, PeriodKNoteHasALinePerRoute) {
   EXPECT_EQ(rows[0].rfind("note: the direct 4-step ipopt solve failed (", 0), 0u) << rows[0];
   EXPECT_EQ(rows[1].rfind("  Newton on the 4-step map: ", 0), 0u) << rows[1];
   EXPECT_EQ(rows[2].rfind("  so reached by hand: period-one gait at gamma = 0.009", 0), 0u) << rows[2];
+}
+
+TEST(Cli, ContinueSummaryPrintsItsNumbersToTenDecimals) {
+  // The period doubling's multiplier is -1 to ~1e-10: with every digit it read
+  // -1.0000000000779787. Every number of the summary has at most 10 decimals.
+  const CliRun r = run("continue " + problem("simplest_cascade.json") + " --to 0.016");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("period_doubling at gamma = 0.01508843"), std::string::npos) << r.out;
+  const std::regex long_decimals("[0-9]\\.[0-9]{11,}");
+  EXPECT_FALSE(std::regex_search(r.out, long_decimals)) << r.out;
 }
 
 TEST(Cli, FindPeriodTwoGait) {

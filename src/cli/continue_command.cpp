@@ -1,18 +1,33 @@
 // `gaitcycle continue`: the computation is continue_outcome.cpp's (shared with the Python
 // bindings); this prints and writes it, and handles the signal and the pictures.
 
+#include <complex>
+#include <cstdio>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "continue_outcome.hpp"
 #include "echo.hpp"
-#include "format.hpp"
 #include "gaitcycle/errors.hpp"
 #include "plot_sets.hpp"
 #include "stop_signal.hpp"
 
 namespace gaitcycle::cli {
+namespace {
+
+// The summary's numbers at the precision of find's report (states, periods and
+// multipliers to 10 decimals), not to the 17 digits that read back exactly (--json has those).
+std::string decimals(double v, int digits = 10) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+// Multipliers below this modulus print as 0 (rounding of a rank-deficient DP), as find's do.
+constexpr double kZeroMultiplier = 1e-9;
+
+}  // namespace
 
 int run_continue(const ContinueArgs& flags) {
   // Ctrl-C ends the continuation with the points finished, written whole and marked.
@@ -64,21 +79,22 @@ int run_continue(const ContinueArgs& flags) {
   for (const CascadeBranch& fb : branches) {
     const auto& r = fb.result;
     std::cout << "period-" << fb.cycle_steps << " branch: " << to_string(r.status) << ": "
-              << r.message << ", " << format_number(r.seconds) << " s\n";
+              << r.message << ", " << decimals(r.seconds, 3) << " s\n";
     if (!r.points.empty())
-      std::cout << "  from " << options.parameter << " = " << format_number(r.points.front().parameter)
-                << " (theta_st " << format_number(r.points.front().x[0]) << ") to "
-                << format_number(r.points.back().parameter) << " (theta_st "
-                << format_number(r.points.back().x[0]) << ")\n";
+      std::cout << "  from " << options.parameter << " = " << decimals(r.points.front().parameter)
+                << " (theta_st " << decimals(r.points.front().x[0]) << ") to "
+                << decimals(r.points.back().parameter) << " (theta_st "
+                << decimals(r.points.back().x[0]) << ")\n";
     for (const Bifurcation& b : r.bifurcations) {
       std::cout << "  " << to_string(b.type) << " at " << options.parameter << " = "
-                << format_number(b.point.parameter) << ", multipliers:";
-      for (Eigen::Index i = 0; i < b.point.multipliers.size(); ++i)
-        std::cout << " " << format_number(b.point.multipliers[i].real())
-                  << (b.point.multipliers[i].imag() != 0
-                          ? (b.point.multipliers[i].imag() > 0 ? "+" : "") +
-                                format_number(b.point.multipliers[i].imag()) + "i"
+                << decimals(b.point.parameter) << ", multipliers:";
+      for (Eigen::Index i = 0; i < b.point.multipliers.size(); ++i) {
+        const std::complex<double> z = b.point.multipliers[i];
+        std::cout << " " << (std::abs(z) < kZeroMultiplier ? std::string("0") : decimals(z.real()))
+                  << (z.imag() != 0 && std::abs(z) >= kZeroMultiplier
+                          ? (z.imag() > 0 ? "+" : "-") + decimals(std::abs(z.imag())) + "i"
                           : "");
+      }
       std::cout << "\n";
     }
   }
