@@ -34,9 +34,10 @@ TEST(CliTrust, FlatFeetSearchListsNoOverlappingGait) {
 }
 
 TEST(CliTrust, StateWithoutPeriodTakesItsOwnStep) {
-  // The state is next to the short gait; the file's period (3.9) is the long gait's.
+  // The state is next to the short gait (on the section); the file's period (3.9) is the
+  // long gait's.
   const std::string args = "find " + problem("simplest.json") +
-                           " --set gamma=0.0145 --state 0.22694,0.45161,-0.23430,-0.02293 --json";
+                           " --set gamma=0.0145 --state 0.22694,0.45388,-0.23430,-0.02293 --json";
   const auto own = json_of(run(args));
   EXPECT_NEAR(own["period"].get<double>(), 3.0764, 1e-4);
   EXPECT_FALSE(own.contains("note")) << own["note"];

@@ -14,23 +14,15 @@ namespace {
 // significant digits, or written by gaitcycle itself, is within it.
 constexpr double kOnSection = 1e-9;
 
-std::string state_text(const Eigen::VectorXd& x) {
-  std::string text;
-  for (Eigen::Index i = 0; i < x.size(); ++i) text += (i ? "," : "") + format_number(x[i]);
-  return text;
-}
-
 // Moves `guess.state` onto the model's section at the run's parameters (where it is
 // solved); says which coordinates moved.
 void project_onto_section(const Problem& problem, UserGuess& guess) {
   const ModelInfo& info = problem.model->info();
   Eigen::VectorXd x = guess.state;
-  const std::string field =
-      guess.origin == "--state" ? "--state" : echo_path(problem.source) + ": guess.state";
+  // A state the model cannot complete (e.g. standing, theta_st = 0: no heel strike there)
+  // is left to the solvers, which say what they make of it.
   if (!problem.model->complete_section_state(x.data(), problem.params.data()) || !x.allFinite())
-    throw InvalidInput(field + " = " + echo_plain(state_text(guess.state), kEchoLimit) +
-                       ": off the model's section, and no section state has its free "
-                       "coordinates (accepted: a state just after heel strike)");
+    return;
   std::string moved;
   for (int i : info.section_dependent)
     if (std::abs(x[i] - guess.state[i]) > kOnSection * std::max(1.0, std::abs(x[i])))

@@ -24,8 +24,8 @@ struct UserGuess {
 
 /// `state` is --state (of the model's size, checked by its parser), `period` --period
 /// (> 0, checked likewise). A state off the model's section is projected onto it
-/// (HybridModel::complete_section_state) and section_note says so. Throws InvalidInput when
-/// there is no guess at all, or when no section state has the guess's free coordinates.
+/// (HybridModel::complete_section_state) and section_note says so (a state the model cannot
+/// complete is kept as given). Throws InvalidInput when there is no guess at all.
 UserGuess user_guess(const Problem& problem, const std::optional<Eigen::VectorXd>& state,
                      std::optional<double> period);
 
