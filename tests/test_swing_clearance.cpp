@@ -39,8 +39,12 @@ TEST(SwingClearance, FlatFeetMatchDenseSamplingAtTheToeStrikeKink) {
   struct Case {
     Eigen::VectorXd p, guess;
   };
-  // gamma, beta, a, c, d.
+  // gamma, beta, a, c, d. The first three have their lowest point at the stance foot's
+  // toe strike, where a parabola across the event undershot by up to 7.6e-7.
   const std::vector<Case> cases = {
+      {vec({0.01, 0, 0, 0.0779, 0.0779}), vec({0.29067, 0.58133, -0.23159, -0.02814})},
+      {vec({0.0179, 0, 0, 0.0779, 0.0779}), vec({0.33503, 0.67006, -0.26893, -0.04514})},
+      {vec({0.005, 0, 0, 0.0779, 0.0779}), vec({0.23345, 0.46691, -0.19833, -0.01427})},
       {vec({0.009, 0, 0, 0.05, 0.05}), vec({0.24599, 0.49198, -0.22614, -0.02119})},
       {vec({0.0179, 0, 0, 0.0077, 0.0779}), vec({0.26025, 0.60189, -0.25694, -0.04403})},
       {vec({0.0179, 0, 0, 0.0077, 0.0779}), vec({0.23734, 0.55719, -0.27437, -0.04038})},
