@@ -118,6 +118,28 @@ TEST(GaitSearch, LongGaitPastPeriodDoublingIsFoundUnstable) {
   EXPECT_LT(r.gaits[1].stability.section_multipliers[0].real(), -1.0) << "a multiplier past -1";
 }
 
+TEST(GaitSearch, StronglyUnstableFlatGaitWithEverySeed) {
+  // Flat feet with both gaits unstable: the short one (T = 2.7595, |mu| = 11.2) lies next
+  // to the long one in the region. With 200 evaluations per local search, seeds 1 and 6
+  // stopped BOBYQA short of it and Newton ran on to the long gait; now every seed finds
+  // both. The reference is Newton's from a state near each (no search involved).
+  const Eigen::VectorXd p = vec({0.0179, 0, 0, 0.0077, 0.0779});
+  const Eigen::VectorXd short_gait = known("flat", vec({0.23734, 0.55719, -0.27437, -0.04038}), p);
+  const Eigen::VectorXd long_gait = known("flat", vec({0.26025, 0.60189, -0.25694, -0.04403}), p);
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    SearchOptions options;
+    options.seed = seed;
+    const SearchResult r = search("flat", p, options);
+    bool found_short = false, found_long = false;
+    for (const Gait& g : r.gaits) {
+      found_short = found_short || (g.x - short_gait).lpNorm<Eigen::Infinity>() < kSameGait;
+      found_long = found_long || (g.x - long_gait).lpNorm<Eigen::Infinity>() < kSameGait;
+    }
+    EXPECT_TRUE(found_short) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(found_long) << "seed " << seed << ": " << r.message;
+  }
+}
+
 TEST(GaitSearch, SeedMakesItReproducible) {
   SearchOptions a;
   a.seed = 7;

@@ -43,7 +43,10 @@ struct SearchOptions {
   std::vector<double> upper;  ///< upper corner of the box (size n, or empty, like `lower`)
   SearchAlgorithm algorithm = SearchAlgorithm::kMultistartBobyqa;  ///< how the box is searched
   int starts = 64;               ///< start points (multistart) or samples per MLSL round
-  int local_evaluations = 200;   ///< step-map evaluations per local search
+  /// Step-map evaluations per local search: enough for BOBYQA to converge onto strongly
+  /// unstable gaits (|mu| ~ 10), whose defect is steep across their small basin; a search
+  /// stopped short hands Newton a point from which it runs to a neighbouring gait.
+  int local_evaluations = 600;
   int global_evaluations = 4000; ///< budget of the NLopt global algorithms
   unsigned seed = 1;             ///< which Sobol points / NLopt's random stream
   /// Threads for the multistart's starts (the calling thread among them; 0: as many as
