@@ -33,6 +33,8 @@ add_executable(gaitcycle_tests
   test_plot_safety.cpp
   test_gait_measures.cpp
   test_simulate_gait.cpp
+  test_guess_check.cpp
+  test_swing_clearance.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE

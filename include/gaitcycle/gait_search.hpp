@@ -43,7 +43,10 @@ struct SearchOptions {
   std::vector<double> upper;  ///< upper corner of the box (size n, or empty, like `lower`)
   SearchAlgorithm algorithm = SearchAlgorithm::kMultistartBobyqa;  ///< how the box is searched
   int starts = 64;               ///< start points (multistart) or samples per MLSL round
-  int local_evaluations = 200;   ///< step-map evaluations per local search
+  /// Step-map evaluations per local search: enough for BOBYQA to converge onto strongly
+  /// unstable gaits (|mu| ~ 10), whose defect is steep across their small basin; a search
+  /// stopped short hands Newton a point from which it runs to a neighbouring gait.
+  int local_evaluations = 600;
   int global_evaluations = 4000; ///< budget of the NLopt global algorithms
   unsigned seed = 1;             ///< which Sobol points / NLopt's random stream
   /// Threads for the multistart's starts (the calling thread among them; 0: as many as
@@ -92,6 +95,18 @@ struct SearchResult {
   /// Stopped at SearchOptions::max_seconds: `gaits` holds those verified before it.
   bool time_limit_reached = false;
 };
+
+/// What a search region without states means, first in words for people (the built-in
+/// walkers' regions are empty where the slope supplies no energy).
+inline constexpr const char* kEmptySearchRegion =
+    "no passive gait exists at these parameters (for the walkers: a level or uphill slope, "
+    "which supplies no energy): the search region holds no state";
+
+/// Whether the search region of `options` (the box given, else the model's own, else its
+/// static box) holds any section state at parameters p (size m); true when the model has
+/// no region (nothing is known). Throws InvalidInput on a p of the wrong size.
+bool search_region_holds_states(const HybridModel& model, const Eigen::VectorXd& p,
+                                const SearchOptions& options);
 
 /// Every period-one gait of `model` at parameters `p` (size m) in the box of `options`
 /// (see the file's description); each candidate is polished by
