@@ -11,39 +11,79 @@ namespace {
 
 using nlohmann::json;
 
-// Appends one byte, escaping what would break a one-line message (and, inside quotes,
-// the quote and the backslash).
-void append_escaped(std::string& out, unsigned char c, bool quoted) {
-  switch (c) {
-    case '"': out += quoted ? "\\\"" : "\""; return;
-    case '\\': out += quoted ? "\\\\" : "\\"; return;
-    case '\n': out += "\\n"; return;
-    case '\r': out += "\\r"; return;
-    case '\t': out += "\\t"; return;
-    default: break;
+// The length of the well-formed UTF-8 sequence at text[i] (Unicode 15, Table 3-7: no
+// overlong forms, no surrogates, nothing above U+10FFFF), or 0 if there is none;
+// `code_point` receives its value.
+std::size_t utf8_length(const std::string& text, std::size_t i, char32_t* code_point) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+  const unsigned char b0 = byte(0);
+  if (b0 < 0x80) {
+    *code_point = b0;
+    return 1;
   }
-  if (c < 0x20 || c == 0x7f) {
-    char buffer[8];
-    std::snprintf(buffer, sizeof buffer, "\\x%02x", c);
-    out += buffer;
-    return;
+  std::size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
+  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
+  else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+  else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (i + n > text.size() || byte(1) < lo || byte(1) > hi) return 0;
+  char32_t c = b0 & (0x7F >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(k) & 0xC0) != 0x80) return 0;
+    c = (c << 6) | (byte(k) & 0x3F);
   }
-  out += static_cast<char>(c);
+  *code_point = c;
+  return n;
 }
 
-// The escaped form of text[begin, end), cut before `limit` output characters at a UTF-8
-// character boundary; `cut` says whether anything was left out.
+// Characters that would break or disguise a one-line message: the C0 and C1 controls and
+// DEL, the line and paragraph separators, the bidirectional controls (which reorder what
+// a terminal shows), the byte-order mark.
+bool printable(char32_t c) {
+  if (c < 0x20 || (c >= 0x7F && c <= 0x9F)) return false;
+  if (c == 0x200E || c == 0x200F || (c >= 0x2028 && c <= 0x202E) || (c >= 0x2066 && c <= 0x2069))
+    return false;
+  return c != 0xFEFF;
+}
+
+// Appends the character at text[i] and returns its length in bytes: printable UTF-8 as it
+// is, an unprintable one as \n, \t, \r, \xHH (ASCII) or \uXXXX, a byte that
+// begins no well-formed sequence as \xHH (one byte at a time, so output is valid UTF-8);
+// inside quotes also the quote and the backslash.
+std::size_t append_escaped(std::string& out, const std::string& text, std::size_t i, bool quoted) {
+  char32_t c = 0;
+  const std::size_t n = utf8_length(text, i, &c);
+  char buffer[12];
+  if (n == 0) {
+    std::snprintf(buffer, sizeof buffer, "\\x%02x", static_cast<unsigned char>(text[i]));
+    out += buffer;
+    return 1;
+  }
+  switch (c) {
+    case '"': out += quoted ? "\\\"" : "\""; return 1;
+    case '\\': out += quoted ? "\\\\" : "\\"; return 1;
+    case '\n': out += "\\n"; return 1;
+    case '\r': out += "\\r"; return 1;
+    case '\t': out += "\\t"; return 1;
+    default: break;
+  }
+  if (!printable(c)) {
+    std::snprintf(buffer, sizeof buffer, c < 0x80 ? "\\x%02x" : "\\u%04x", static_cast<unsigned>(c));
+    out += buffer;
+    return n;
+  }
+  out.append(text, i, n);
+  return n;
+}
+
+// The escaped form of text[begin, end), cut before `limit` output characters between two
+// characters; `cut` says whether anything was left out.
 std::string escaped_prefix(const std::string& text, std::size_t begin, std::size_t limit, bool* cut,
                            bool quoted) {
   std::string out;
   std::size_t i = begin;
-  for (; i < text.size() && out.size() < limit; ++i)
-    append_escaped(out, static_cast<unsigned char>(text[i]), quoted);
-  // Do not end inside a multi-byte character (continuation bytes are 10xxxxxx).
-  while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80 && !out.empty()) {
-    out.pop_back();
-    --i;
-  }
+  while (i < text.size() && out.size() < limit) i += append_escaped(out, text, i, quoted);
   *cut = i < text.size();
   return out;
 }
@@ -84,8 +124,9 @@ std::string echo_path(const std::string& path) {
   constexpr std::size_t kLimit = 160, kKept = 157;
   bool cut = false;
   if (path.size() <= kLimit) return escaped_prefix(path, 0, 4 * kLimit, &cut, false);
+  // Start at a character: past at most three continuation bytes (10xxxxxx).
   std::size_t begin = path.size() - kKept;
-  while (begin < path.size() && (static_cast<unsigned char>(path[begin]) & 0xC0) == 0x80) ++begin;
+  for (int k = 0; k < 3 && (static_cast<unsigned char>(path[begin]) & 0xC0) == 0x80; ++k) ++begin;
   return "..." + escaped_prefix(path, begin, 4 * kLimit, &cut, false);
 }
 

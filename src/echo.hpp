@@ -3,6 +3,9 @@
 // string or a 5-million-element array gives a line of about 100 characters, not of 50 MB)
 // and one line (control characters escaped), and no echo recurses (a value nested 100000
 // deep is described, not dumped: nlohmann's dump() recurses and overflows the stack).
+// Every echo is valid UTF-8 of printable characters: a byte that begins no well-formed
+// UTF-8 sequence is shown as \xHH, an unprintable character (a control, a line separator, a
+// bidirectional control) escaped, and a cut falls between two characters.
 
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
@@ -14,16 +17,15 @@ namespace gaitcycle {
 /// every message stays one readable line.
 inline constexpr std::size_t kEchoLimit = 80;
 
-/// `text` in double quotes, control characters escaped, cut to about kEchoLimit characters
-/// (then followed by its full length), never inside a UTF-8 sequence.
+/// `text` in double quotes, escaped, cut to about kEchoLimit bytes (then followed by its
+/// full length).
 std::string echo_text(const std::string& text);
 
-/// `text` unquoted, control characters escaped, cut to about `limit` characters (then
-/// ending in "...").
+/// `text` unquoted, escaped, cut to about `limit` bytes (then ending in "...").
 std::string echo_plain(const std::string& text, std::size_t limit);
 
-/// A file path, a field's dotted path or another name in a message: unquoted, control characters escaped; a path
-/// longer than 160 characters keeps its last 157 (the file's own name is the telling part).
+/// A file path, a field's dotted path or another name in a message: unquoted, escaped; a
+/// path longer than 160 bytes keeps its last 157 (the file's own name is the telling part).
 std::string echo_path(const std::string& path);
 
 /// Any JSON value: scalars as written, containers as their first kEchoLimit characters

@@ -30,6 +30,7 @@ add_executable(gaitcycle_tests
   test_interrupts.cpp
   test_output_files.cpp
   test_limits.cpp
+  test_echo_utf8.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE

@@ -76,14 +76,9 @@ std::string parse_error_message(const std::string& message) {
   return message;
 }
 
-// One line, however long the message (CLI11's own errors echo what was typed).
-std::string one_line(std::string message) {
-  constexpr std::size_t kLimit = 1000;
-  for (char& c : message)
-    if (c == '\n' || c == '\r') c = ' ';
-  if (message.size() > kLimit) message = message.substr(0, kLimit) + "...";
-  return message;
-}
+// One line of valid UTF-8, however long the message (CLI11's own errors echo what was
+// typed, raw).
+std::string one_line(const std::string& message) { return gaitcycle::echo_plain(message, 1000); }
 
 int report_interrupted() {
   std::cerr << "gaitcycle: interrupted (" << gaitcycle::cli::StopOnSignal::signal_name()
