@@ -91,6 +91,7 @@ add_library(gaitcycle
   src/work_pool.cpp
   src/basin.cpp
   src/ipopt_clock.cpp
+  src/version.cpp
 )
 add_library(gaitcycle::gaitcycle ALIAS gaitcycle)
 target_compile_features(gaitcycle PUBLIC cxx_std_17)
@@ -105,6 +106,30 @@ target_link_libraries(gaitcycle
   PRIVATE $<BUILD_INTERFACE:Boost::boost> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
           PkgConfig::IPOPT NLopt::nlopt Threads::Threads)
 gaitcycle_set_warnings(gaitcycle)
+# The commit for `gaitcycle --version`: taken at configure time, and only from a checkout
+# of gaitcycle itself (not from a parent project's repository that vendors it).
+set(GAITCYCLE_GIT_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --show-toplevel
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE _git_failed
+    OUTPUT_VARIABLE _git_top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT _git_failed)
+    get_filename_component(_git_top "${_git_top}" REALPATH)
+    get_filename_component(_source_dir "${PROJECT_SOURCE_DIR}" REALPATH)
+  endif()
+  if(NOT _git_failed AND _git_top STREQUAL _source_dir)
+    execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE _git_failed
+      OUTPUT_VARIABLE _git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(NOT _git_failed)
+      set(GAITCYCLE_GIT_COMMIT "${_git_commit}")
+    endif()
+  endif()
+endif()
+configure_file(src/version_strings.cpp.in ${PROJECT_BINARY_DIR}/generated/version_strings.cpp @ONLY)
+target_sources(gaitcycle PRIVATE ${PROJECT_BINARY_DIR}/generated/version_strings.cpp)
+target_link_libraries(gaitcycle PRIVATE ${CMAKE_DL_LIBS})  # dladdr (src/version.cpp)
 if(GAITCYCLE_IPOPT_WALL_CLOCK)
   set_source_files_properties(src/ipopt_clock.cpp PROPERTIES
     COMPILE_DEFINITIONS GAITCYCLE_IPOPT_WALL_CLOCK)

@@ -31,6 +31,7 @@ add_executable(gaitcycle_tests
   test_output_files.cpp
   test_limits.cpp
   test_echo_utf8.cpp
+  test_version.cpp
 )
 # The tests look inside the built-in walkers (problems/walkers) and use the example's model.
 target_include_directories(gaitcycle_tests PRIVATE
@@ -40,7 +41,8 @@ target_link_libraries(gaitcycle_tests PRIVATE gaitcycle gaitcycle_walkers GTest:
 target_compile_definitions(gaitcycle_tests PRIVATE
   GAITCYCLE_CLI="$<TARGET_FILE:gaitcycle_cli>"
   GAITCYCLE_PROBLEMS="${PROJECT_SOURCE_DIR}/problems"
-  GAITCYCLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  GAITCYCLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GAITCYCLE_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(gaitcycle_tests gaitcycle_cli)
 gaitcycle_set_warnings(gaitcycle_tests)
 gtest_discover_tests(gaitcycle_tests DISCOVERY_TIMEOUT 60)

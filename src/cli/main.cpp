@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "echo.hpp"
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/version.hpp"
 #include "stop_signal.hpp"
 #include "limits.hpp"
 #include "schema.hpp"
@@ -100,6 +101,8 @@ int main(int argc, char** argv) {
   namespace L = gaitcycle::limits;
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] { return gaitcycle::version_report(); },
+                       "print the version, the commit and the Ipopt, MUMPS and BLAS in use");
 
   FindArgs find;
   auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess");
@@ -223,6 +226,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what();  // the report's lines end in '\n'
+    return kExitOk;
   } catch (const CLI::ParseError& e) {
     std::cerr << "gaitcycle: error: " << one_line(parse_error_message(e.what())) << " (see gaitcycle --help)\n";
     return kExitInvalidInput;
