@@ -108,7 +108,6 @@ target_include_directories(gaitcycle_python PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(gaitcycle_python PRIVATE ${_gaitcycle_python_libraries}
   nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(gaitcycle_python PRIVATE GAITCYCLE_VERSION="${PROJECT_VERSION}")
 if(NOT BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # The static libraries' symbols stay inside the module.
   target_link_options(gaitcycle_python PRIVATE "LINKER:--exclude-libs,ALL")

@@ -19,7 +19,8 @@ Feasibility. Errors: InvalidInput (a ValueError, the CLI's message) for bad inpu
 SolverError (a RuntimeError) for no gait, only with raise_on_failure=True, else the result
 says so. Every long call releases the GIL; the library is thread-safe (Ipopt solves take
 turns on one process-wide lock, Newton, simulation, continuation and basins run in
-parallel).
+parallel). version_report() is `gaitcycle --version` for this process (which Ipopt, MUMPS
+and BLAS it loaded); __version__ is its version.
 """
 
 import sys as _sys
@@ -28,7 +29,7 @@ from . import _build_info
 
 try:
     import numpy as _numpy  # noqa: F401
-    from ._gaitcycle import InvalidInput, __version__
+    from ._gaitcycle import InvalidInput, __version__, version_report
 except ImportError as _error:
     _built = _build_info.PYTHON_VERSION
     _this = "%d.%d" % _sys.version_info[:2]
@@ -44,7 +45,7 @@ from ._results import (Basin, Bifurcation, Branch, Continuation, Event, Feasibil
 from ._api import basin, continue_, find, find_all, simulate, simulate_step
 
 __all__ = [
-    "__version__", "InvalidInput", "SolverError", "Problem", "load_problem", "models",
-    "find", "find_all", "simulate", "simulate_step", "continue_", "basin", "Gait", "Search",
-    "Walk", "Step", "Event", "Continuation", "Branch", "Bifurcation", "Basin", "Feasibility",
+    "__version__", "version_report", "InvalidInput", "SolverError", "Problem", "load_problem",
+    "models", "find", "find_all", "simulate", "simulate_step", "continue_", "basin", "Gait",
+    "Search", "Walk", "Step", "Event", "Continuation", "Branch", "Bifurcation", "Basin", "Feasibility",
 ]
