@@ -3,9 +3,10 @@
 // same run: `step/simplest` and `step_dPdx/simplest` (issue 16's names) are the simplest
 // walker at its long gait (slope 0.009); `step/<model>`, `step_dPdx/<model>` and
 // `step_dPdx_dPdp/<model>` the others. The set-up counts the model's right-hand-side
-// evaluations (counter evals: flow and flow_tangent calls), outside the timed loop. At the
-// end the program prints each simplest-walker step's median CPU time over the floor's
-// (hand-written odeint dopri5, std::array state), from the same run.
+// evaluations (counter evals: flow and flow_tangent calls), outside the timed loop. After
+// the results (in any --benchmark_format, and --benchmark_out as usual) the program prints
+// each simplest-walker step's median CPU time over the floor's (hand-written odeint
+// dopri5, std::array state), from the same run.
 
 #include <benchmark/benchmark.h>
 
@@ -123,12 +124,16 @@ const bool kRegistered = [] {
   return true;
 }();
 
-// The console output, and each run's median CPU time (or its only run's) kept for the
-// ratios printed at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
+// The display that --benchmark_format asks for (console, json or csv), fed every report
+// unchanged, and each run's median CPU time (or its only run's) kept for the ratios.
+class RatioReporter : public benchmark::BenchmarkReporter {
  public:
+  // After benchmark::Initialize(): the display follows the flags it parsed.
+  RatioReporter() : display_(benchmark::CreateDefaultDisplayReporter()) {}
+
+  bool ReportContext(const Context& context) override { return display_->ReportContext(context); }
   void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
+    display_->ReportRuns(runs);
     for (const Run& run : runs) {
       const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
       if (median || (run.run_type == Run::RT_Iteration && !medians_.count(run.run_name.str())))
@@ -136,21 +141,28 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (median) medians_[run.run_name.str()] = true;
     }
   }
+  void Finalize() override { display_->Finalize(); }
+
+  // After the console table on standard output; on standard error when standard output
+  // is JSON or CSV, so that it stays parseable.
   void PrintRatios() const {
+    FILE* out = dynamic_cast<benchmark::ConsoleReporter*>(display_) ? stdout : stderr;
     const std::pair<const char*, const char*> pairs[] = {
         {"step/simplest", "floor/dopri5_step/simplest"},
         {"step_dPdx/simplest", "floor/dopri5_step_dPdx/simplest"},
         {"step/simplest", "floor/dop853_step/simplest"},
         {"step_dPdx/simplest", "floor/dop853_step_dPdx/simplest"}};
+    std::fflush(stdout);
     for (const auto& [ours, floor] : pairs) {
       const auto a = cpu_.find(ours), b = cpu_.find(floor);
       if (a == cpu_.end() || b == cpu_.end()) continue;
-      std::printf("ratio %-20s / %-34s %6.3f  (CPU %s, same run)\n", ours, floor,
-                  a->second / b->second, medians_.count(ours) ? "medians" : "times");
+      std::fprintf(out, "ratio %-20s / %-34s %6.3f  (CPU %s, same run)\n", ours, floor,
+                   a->second / b->second, medians_.count(ours) ? "medians" : "times");
     }
   }
 
  private:
+  BenchmarkReporter* display_;  // Google Benchmark's own, never freed by its callers
   std::map<std::string, double> cpu_;
   std::map<std::string, bool> medians_;
 };
