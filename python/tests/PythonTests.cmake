@@ -38,3 +38,15 @@ if(GAITCYCLE_INSTALL)
             ${PROJECT_BINARY_DIR} ${Python_EXECUTABLE} ${GAITCYCLE_PYTHON_INSTALL_DIR} $<CONFIG>)
   set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 600)
 endif()
+
+# `pip install .` into a new virtual environment, offline (python/tests/pip_install_test.sh),
+# its CMake build kept in the build tree and compiled with this build's compiler launcher.
+set(_gaitcycle_pip_cmake_args "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  string(APPEND _gaitcycle_pip_cmake_args " -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif()
+add_test(NAME python.pip_install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${PROJECT_SOURCE_DIR}
+          ${Python_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/pip_build $<TARGET_FILE:gaitcycle_cli>)
+set_tests_properties(python.pip_install PROPERTIES LABELS "python;install" TIMEOUT 3600
+  SKIP_RETURN_CODE 77 ENVIRONMENT "CMAKE_ARGS=${_gaitcycle_pip_cmake_args}")
