@@ -28,12 +28,13 @@ DIST_EXTRA_CONFIG="$work/extra.cfg" GAITCYCLE_CMAKE_BUILD_DIR="$cmake_build" \
   --quiet "$source_dir"
 
 cd "$work"
-version=$("$cli" --version | head -1)
+version=$("$cli" --version)
 env -u PYTHONPATH PYTHONDONTWRITEBYTECODE=1 "$work/venv/bin/python" - "$work/venv" "$version" <<'PY'
-import os, sys
-venv, cli_version = sys.argv[1:]
+import importlib.metadata, os, sys
+venv, cli_version = sys.argv[1], sys.argv[2].splitlines()[0]
 import gaitcycle as gc
 assert os.path.realpath(gc.__file__).startswith(os.path.realpath(venv)), gc.__file__
+assert importlib.metadata.version("gaitcycle") == gc.__version__  # what pip recorded
 # The version; not the commit, which each build took when it was configured.
 ours = gc.version_report().splitlines()[0]
 assert ours.split(" (commit ")[0] == cli_version.split(" (commit ")[0], (ours, cli_version)
@@ -45,4 +46,3 @@ assert g.converged and g.stable and abs(g.fixed_point[0] - 0.20031090049483) < 1
 print("pip-installed package works:", gc.__file__)
 print(gc.version_report(), end="")
 PY
-"$work/venv/bin/python" -m pip show gaitcycle | grep -q "^Version: "
