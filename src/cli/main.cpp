@@ -11,6 +11,7 @@
 #include "echo.hpp"
 #include "format.hpp"
 #include "gaitcycle/errors.hpp"
+#include "gaitcycle/version.hpp"
 #include "stop_signal.hpp"
 #include "limits.hpp"
 #include "schema.hpp"
@@ -77,14 +78,9 @@ std::string parse_error_message(const std::string& message) {
   return message;
 }
 
-// One line, however long the message (CLI11's own errors echo what was typed).
-std::string one_line(std::string message) {
-  constexpr std::size_t kLimit = 1000;
-  for (char& c : message)
-    if (c == '\n' || c == '\r') c = ' ';
-  if (message.size() > kLimit) message = message.substr(0, kLimit) + "...";
-  return message;
-}
+// One line of valid UTF-8, however long the message (CLI11's own errors echo what was
+// typed, raw).
+std::string one_line(const std::string& message) { return gaitcycle::echo_plain(message, 1000); }
 
 int report_interrupted() {
   std::cerr << "gaitcycle: interrupted (" << gaitcycle::cli::StopOnSignal::signal_name()
@@ -106,6 +102,8 @@ int main(int argc, char** argv) {
   namespace L = gaitcycle::limits;
   CLI::App app{"gaitcycle: periodic gaits of passive dynamic walkers"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] { return gaitcycle::version_report(); },
+                       "print the version, the commit and the Ipopt, MUMPS and BLAS in use");
 
   FindArgs find;
   auto* find_cmd = app.add_subcommand("find", "find a period-one gait from a guess");
@@ -238,6 +236,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what();  // the report's lines end in '\n'
+    return kExitOk;
   } catch (const CLI::ParseError& e) {
     std::cerr << "gaitcycle: error: " << one_line(parse_error_message(e.what())) << " (see gaitcycle --help)\n";
     return kExitInvalidInput;
