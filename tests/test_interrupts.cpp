@@ -130,11 +130,21 @@ TEST(Interrupts, FindAllPrintsTheGaitsFoundMarked) {
 TEST(Interrupts, SimulateWritesTheStepsTaken) {
   const std::string problem = write("walk.json", kLongWalk), csv = temp_path("walk.csv"),
                     json = temp_path("walk_out.json");
-  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", csv}, SIGINT), 130);
+  // A signal that beats the handler's installation (a slow start on a loaded machine) ends
+  // the process with the same 128 + signal and writes nothing: only a walk that says it
+  // was interrupted has begun and handled the signal.
+  const auto handled = [](const std::string& out, const std::string&) {
+    return out.find("interrupted after ") != std::string::npos;
+  };
+  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", csv}, SIGINT, nullptr,
+                      nullptr, handled),
+            130);
   const std::string text = slurp(csv);
   EXPECT_EQ(text.rfind("time,step,phase,theta_st", 0), 0u);
   EXPECT_EQ(last_line(text).rfind("# interrupted (SIGINT): interrupted after ", 0), 0u) << last_line(text);
-  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", json}, SIGTERM), 143);
+  EXPECT_EQ(interrupt({"simulate", problem, "--steps", "100000", "--out", json}, SIGTERM, nullptr,
+                      nullptr, handled),
+            143);
   const auto j = nlohmann::json::parse(slurp(json));
   EXPECT_TRUE(j["interrupted"].get<bool>());
   EXPECT_GT(j["steps_completed"].get<int>(), 0);
