@@ -1,7 +1,11 @@
 // The command lines of the "gaits a user can trust" issue, end to end: each gives the
 // right answer (or says why not), in the output format its --out asks for.
 
+#include <cmath>
+#include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_runner.hpp"
 #include "test_support.hpp"
@@ -83,6 +87,37 @@ TEST(CliTrust, PeriodKGaitsFromTheDefaultProblemDownTheCascade) {
             << "K " << c.k << " states " << a << ", " << b;
     ASSERT_TRUE(j.contains("note")) << "the route is reported";
     EXPECT_NE(j["note"].get<std::string>().find("doubling"), std::string::npos) << j["note"];
+  }
+}
+
+TEST(CliTrust, PeriodKRouteDoesNotHingeOnTheLastBits) {
+  // The slope 0.016 and its neighbours up to 3 ulps away: the direct 2-step Ipopt solve from
+  // the slope-0.009 guess lands on the period-2 gait for some of them (-3 ulps did, before
+  // that route needed Newton's confirmation; so did 0.016 itself with OpenBLAS), so each must
+  // take the cascade route and give the same gait.
+  const auto find_at = [](double gamma) {
+    std::ostringstream set;
+    set << std::setprecision(std::numeric_limits<double>::max_digits10) << gamma;
+    return json_of(run("find " + problem("simplest.json") + " --set gamma=" + set.str() +
+                       " --cycle-steps 2 --json"));
+  };
+  const auto reference = find_at(0.016);
+  ASSERT_TRUE(reference.contains("note"));
+  ASSERT_NE(reference["note"].get<std::string>().find("doubling"), std::string::npos) << reference["note"];
+  for (int ulps : {-3, -2, -1, 1, 2, 3}) {
+    double gamma = 0.016;
+    for (int i = 0; i < std::abs(ulps); ++i) gamma = std::nextafter(gamma, ulps < 0 ? 0.0 : 1.0);
+    const auto j = find_at(gamma);
+    ASSERT_TRUE(j.contains("note")) << ulps << " ulps";
+    EXPECT_NE(j["note"].get<std::string>().find("doubling"), std::string::npos)
+        << ulps << " ulps: " << j["note"];
+    // One gait: two solves of it agree to ~1e-7 (the 2-step fixed point's conditioning
+    // times its ~1e-10 convergence); the slope's 3 ulps move it by ~1e-17.
+    for (int s = 0; s < 2; ++s)
+      for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(j["section_states"][s][i].get<double>(),
+                    reference["section_states"][s][i].get<double>(), 1e-7)
+            << ulps << " ulps, state " << s << ", coordinate " << i;
   }
 }
 

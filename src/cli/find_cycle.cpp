@@ -15,6 +15,9 @@ namespace {
 // Minimal periods are compared to this: the K-step fixed point's own accuracy is ~1e-11,
 // distinct points of a period-K orbit near its birth are ~1e-4 apart and more.
 constexpr double kSamePoint = 1e-7;
+// Two solves of one gait agree to ~1e-7 (each converges to ~1e-10, and the fixed point's
+// conditioning |(DP - I)^-1| reaches ~1e3); distinct period-K gaits are ~1e-4 apart.
+constexpr double kSameGait = 1e-6;
 
 int minimal_period_of(const Problem& problem, const HybridModel& base, const FoundGait& gait, int k) {
   return minimal_period(base, gait.x, problem.params, k, kSamePoint, problem.integrator);
@@ -65,12 +68,24 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
   std::optional<double> period = guess.period;
   if (period && !args.period) *period *= k;
 
-  // 1. The direct K-step solve from the guess.
+  // 1. The direct K-step solve from the guess. Its gait answers at once only when Newton on
+  // the K-step map from the same guess reaches it too: an Ipopt solve that wandered there
+  // (the anchored solve's tens of iterations from a guess at other parameters) lands or
+  // misses by round-off, the machine's BLAS included, so such a gait is kept for last.
   FoundGait direct = solve_with(args.solver, problem, guess.state, period);
+  // Newton on the K-step map, restarting along the flip direction of a lower-period gait
+  // it lands on.
+  const FixedPointResult flip =
+      find_period_k_gait(base, guess.state, problem.params, k, problem.newton, problem.integrator);
+  const std::string newton_said =
+      "; Newton on the " + std::to_string(k) + "-step map: " + flip.message;
   std::string why;
+  bool direct_found_k = false;
   if (direct.converged) {
     const int d = minimal_period_of(problem, *base, direct, k);
-    if (d == k) {
+    direct_found_k = d == k;
+    if (direct_found_k && flip.converged() &&
+        (direct.x - flip.x).lpNorm<Eigen::Infinity>() <= kSameGait) {
       answer.ok = true;
       answer.gait = direct;
       const GuessComparison c = compare_with_guess(cycle, guess.state, direct.x, direct.period,
@@ -78,30 +93,43 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
       answer.note = c.note;
       return answer;
     }
-    why = "the direct " + std::to_string(k) + "-step " + args.solver +
-          " solve landed on a period-" + std::to_string(d) + " gait traversed " +
-          std::to_string(k / d) + " times";
+    why = direct_found_k
+              ? "the direct " + std::to_string(k) + "-step " + args.solver +
+                    " solve's gait is not the one Newton on the " + std::to_string(k) +
+                    "-step map reaches from the guess"
+              : "the direct " + std::to_string(k) + "-step " + args.solver +
+                    " solve landed on a period-" + std::to_string(d) + " gait traversed " +
+                    std::to_string(k / d) + " times";
   } else {
     why = "the direct " + std::to_string(k) + "-step " + args.solver + " solve failed (" +
           direct.status + ": " + direct.message + ")";
   }
+  // The direct solve's unconfirmed gait, when the other routes find none.
+  auto direct_unconfirmed = [&](const std::string& cascade_said) {
+    answer.ok = true;
+    answer.gait = direct;
+    answer.note = "the direct " + std::to_string(k) + "-step " + args.solver +
+                  " solve's gait, which Newton from the guess does not reach" + newton_said +
+                  "; the doubling cascade: " + cascade_said;
+    return answer;
+  };
 
-  // 2. Newton on the K-step map, restarting along the flip direction of a lower-period
-  // gait it lands on.
-  const FixedPointResult flip =
-      find_period_k_gait(base, guess.state, problem.params, k, problem.newton, problem.integrator);
+  // 2. Newton's gait, polished by the solver asked for.
   if (flip.converged()) {
-    answer.note = why + "; Newton on the " + std::to_string(k) + "-step map: " + flip.message;
+    answer.note = why + newton_said;
     answer.gait = polish(problem, *base, flip.x, k, args.solver, answer.note);
     answer.ok = answer.gait.converged;
     if (answer.ok) return answer;
   }
-  why += "; Newton on the " + std::to_string(k) + "-step map: " + flip.message;
+  why += newton_said;
 
   // 3. By hand: the period-one gait where the guess belongs, down the doubling cascade.
   int changed = 0;
   const std::string parameter = single_changed_parameter(problem, guess.params, &changed);
   if (parameter.empty()) {
+    if (direct_found_k)
+      return direct_unconfirmed("needs the guess at other parameters in exactly one (" +
+                                std::to_string(changed) + " differ)");
     answer.failure = why + "; the doubling-cascade route needs the guess to belong to other "
                      "parameters than the run's in exactly one parameter (" +
                      std::to_string(changed) +
@@ -119,6 +147,7 @@ CycleAnswer find_period_k(const Problem& cycle_problem, const RepeatedStepModel&
   const CascadeRoute route = reach_period_k_by_cascade(base, guess.state, guess.params, parameter,
                                                        target, k, options, problem.integrator);
   if (!route.ok) {
+    if (direct_found_k) return direct_unconfirmed(route.message);
     answer.failure = why + "; by the doubling cascade: " + route.message;
     return answer;
   }

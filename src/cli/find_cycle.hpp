@@ -1,8 +1,9 @@
 #pragma once
 // `find --cycle-steps K`: a period-K gait, by the direct K-step solve from the guess and,
-// when that fails or lands on a gait of lower period, the way a user goes by hand: a
-// restart along the flip direction of the lower-period gait, then the period-one gait
-// where the guess belongs followed down the doubling cascade to the parameters asked for.
+// when that fails, lands on a gait of lower period or reaches one Newton from the guess
+// does not, the way a user goes by hand: a restart along the flip direction of the
+// lower-period gait, then the period-one gait where the guess belongs followed down the
+// doubling cascade to the parameters asked for.
 
 #include <memory>
 #include <string>
