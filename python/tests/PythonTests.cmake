@@ -7,6 +7,8 @@
 # that a suite that silently runs nothing never passes. Nothing is written into the source
 # tree (no .pytest_cache, no __pycache__).
 file(GLOB _gaitcycle_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+# test_blas.py runs in the BLAS runs below only.
+list(REMOVE_ITEM _gaitcycle_python_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_blas.py)
 set(_gaitcycle_python_env
   PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
   PYTHONDONTWRITEBYTECODE=1
@@ -20,6 +22,26 @@ foreach(test_file IN LISTS _gaitcycle_python_tests)
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
   set_tests_properties(python.${test_name} PROPERTIES
     LABELS python ENVIRONMENT "${_gaitcycle_python_env}" TIMEOUT 900)
+endforeach()
+
+# Python equals the CLI to the last bit whatever BLAS the machine selects: both load the
+# machine's BLAS and LAPACK (cmake/GaitcycleStaticSolvers.cmake says why). test_blas.py
+# checks that, and test_cli_equality.py runs again, with both forced by LD_LIBRARY_PATH to
+# OpenBLAS (libopenblas0-pthread, installed by scripts/setup-deps without changing the
+# machine's choice) and to the reference ones.
+set(_gaitcycle_libdir /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+set(_gaitcycle_blas_openblas ${_gaitcycle_libdir}/openblas-pthread)
+set(_gaitcycle_blas_reference ${_gaitcycle_libdir}/blas)
+set(_gaitcycle_lapack_openblas ${_gaitcycle_libdir}/openblas-pthread)
+set(_gaitcycle_lapack_reference ${_gaitcycle_libdir}/lapack)
+foreach(blas openblas reference)
+  add_test(NAME python.blas_${blas}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_blas.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cli_equality.py)
+  set(_gaitcycle_dirs "${_gaitcycle_blas_${blas}}:${_gaitcycle_lapack_${blas}}")
+  set_tests_properties(python.blas_${blas} PROPERTIES LABELS python TIMEOUT 900
+    ENVIRONMENT "${_gaitcycle_python_env};LD_LIBRARY_PATH=${_gaitcycle_dirs};GAITCYCLE_EXPECT_BLAS=${_gaitcycle_blas_${blas}}")
 endforeach()
 
 # The example scripts draw their pictures (matplotlib, Agg) into the build tree.
