@@ -22,7 +22,7 @@ option(GAITCYCLE_IPOPT_WALL_CLOCK "Replace Ipopt's getrusage clocks by the stead
 # The tool's start-up is mostly the dynamic loader's work on Ipopt's 18 shared libraries
 # (README, Benchmarks): link what Debian ships as archives into the tool itself.
 option(GAITCYCLE_STATIC_CLI
-  "Link Ipopt, MUMPS, LAPACK, BLAS, the Fortran and C++ runtimes into the gaitcycle tool (static gaitcycle only)"
+  "Link Ipopt, MUMPS and the C++ runtime into the gaitcycle tool; BLAS and LAPACK stay the machine's (static gaitcycle only)"
   ${GAITCYCLE_IS_TOP_LEVEL})
 # The Python bindings (python/): AUTO builds them in gaitcycle's own build when pybind11 and
 # a Python with numpy are found (python/CMakeLists.txt says which interpreter), ON insists
