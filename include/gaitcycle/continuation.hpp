@@ -82,8 +82,9 @@ struct BranchPoint {
   /// The multipliers' eigenvectors on the section, a column each (Stability's
   /// section_eigenvectors); empty if the step did not complete.
   Eigen::MatrixXcd eigenvectors;
-  /// Set when ContinuationOptions::assess_feasibility asked for them.
+  /// Set when ContinuationOptions::assess_feasibility asked for it.
   std::optional<Feasibility> feasibility;
+  /// Step length, speed and costs (gait_measures.hpp), set with the feasibility.
   std::optional<GaitMeasures> measures;
 };
 

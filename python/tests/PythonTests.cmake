@@ -67,8 +67,11 @@ set(_gaitcycle_pip_cmake_args "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}")
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   string(APPEND _gaitcycle_pip_cmake_args " -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endif()
+# Its compile (the library and module once more) on every core: alone it is the suite's longest test.
+cmake_host_system_information(RESULT _gaitcycle_cores QUERY NUMBER_OF_LOGICAL_CORES)
 add_test(NAME python.pip_install
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${PROJECT_SOURCE_DIR}
           ${Python_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/pip_build $<TARGET_FILE:gaitcycle_cli>)
 set_tests_properties(python.pip_install PROPERTIES LABELS "python;install" TIMEOUT 3600
-  SKIP_RETURN_CODE 77 ENVIRONMENT "CMAKE_ARGS=${_gaitcycle_pip_cmake_args}")
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "CMAKE_ARGS=${_gaitcycle_pip_cmake_args};CMAKE_BUILD_PARALLEL_LEVEL=${_gaitcycle_cores}")

@@ -222,11 +222,17 @@ def test_basin_arrays(problem):
 
 def test_find_all_statistics(simplest):
     s = gc.find_all(simplest, seed=2)
-    assert len(s) == 2 and [g.period for g in s] == sorted(g.period for g in s)
+    # Garcia et al. 1998's short and long gaits at slope 0.009 among them, by period (their
+    # code's theta* to about 1e-10: shared/reference/literature.md); seed 2 also finds an
+    # unstable one whose swing leg swings twice.
+    periods = [g.period for g in s]
+    assert periods == sorted(periods)
+    for theta in (0.19393736960624, 0.20031090049483):
+        assert any(abs(g.fixed_point[0] - theta) < 1e-8 for g in s), theta
     assert s.statistics["seed"] == 2 and s.statistics["algorithm"] == "multistart-bobyqa"
     assert s.failure == "" and s.most_stable.stable
     assert all(g.dP_dx.shape == (4, 4) for g in s)
-    assert "2 period-one gait(s)" in repr(s)
+    assert f"{len(s)} period-one gait(s)" in repr(s)
 
 
 def test_help_is_useful():
