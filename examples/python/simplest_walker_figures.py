@@ -36,7 +36,8 @@ TIME = r"$t$ [$\sqrt{l/g}$]"
 
 def fig8(problem, out):
     gait = gc.find(problem, raise_on_failure=True)
-    walk = gc.simulate(problem, steps=3, state=gait.fixed_point)
+    # Sampled every 0.01 (about 390 points a step): smooth curves, not the integrator's steps.
+    walk = gc.simulate(problem, steps=3, state=gait.fixed_point, integrator={"output_dt": 0.01})
     theta, phi = walk.states[:, 0], walk.states[:, 1]
     theta_dot, phi_dot = walk.states[:, 2], walk.states[:, 3]
 
