@@ -397,6 +397,10 @@ const std::vector<BadInput>& cases() {
     t.push_back(file_case("PlotBasinCoordinateNotAName",
                           "theta_st,set output '/tmp/x',outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
                           ":1: header coordinate 2 = \"set output '/tmp/x'\": must be a name [A-Za-z_][A-Za-z0-9_]*"));
+    // Found by fuzz_plot_input: a 600-character name was echoed whole by the grid's message.
+    t.push_back(file_case("PlotBasinCoordinateNameTooLong",
+                          "theta_st," + std::string(65, 'x') + ",outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
+                          ":1: header coordinate 2 = \"xxxxxxxx"));
     t.push_back(file_case("PlotBasinCoordinateWithControlCharacter",
                           "theta_st,theta\rst_dot,outcome,steps,distance\n" + r0 + r1 + r2 + r3, plot, 2,
                           ":1: \"theta_st,theta\\rst_dot,outcome,steps,distance\" holds a control character"));

@@ -48,8 +48,12 @@ bool has_control(const std::string& text) {
   });
 }
 
+// A name as models give them: at most 64 characters (every message that names it stays
+// bounded), a letter or underscore first, then letters, digits and underscores.
+constexpr std::size_t kMaxNameLength = 64;
 bool is_identifier(const std::string& name) {
-  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  if (name.empty() || name.size() > kMaxNameLength || std::isdigit(static_cast<unsigned char>(name[0])))
+    return false;
   return std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
@@ -109,7 +113,8 @@ void check_names(const std::string& source, const Located& model_line, const Loc
       throw fail(header_line.line, field + ": must be a state of " + model + ": " +
                                        schema::choice_list(state_names));
     if (model_line.line == 0 && !is_identifier(coordinates[c]))
-      throw fail(header_line.line, field + ": must be a name [A-Za-z_][A-Za-z0-9_]*");
+      throw fail(header_line.line, field + ": must be a name [A-Za-z_][A-Za-z0-9_]* of at most " +
+                                       std::to_string(kMaxNameLength) + " characters");
   }
   if (params_line.line == 0) return;
   std::stringstream in(params);
@@ -210,6 +215,12 @@ BasinFile parse_basin_csv(const std::string& text, const std::string& source) {
       if (header.size() < 3 || outcome_col < 2)
         throw fail("header = " + echo_text(t) + ": must be the two grid coordinates, then outcome, steps, "
                    "distance (e.g. theta_st,theta_st_dot,outcome,steps,distance)");
+      // The coordinates' names go into every later message: checked before any row.
+      for (std::size_t c = 0; c < 2; ++c)
+        if (!is_identifier(header[c]))
+          throw fail(std::string("header coordinate ") + (c ? "2" : "1") + " = " + echo_text(header[c]) +
+                     ": must be a name [A-Za-z_][A-Za-z0-9_]* of at most " + std::to_string(kMaxNameLength) +
+                     " characters");
       f.x_name = header[0];
       f.y_name = header[1];
       header_line = {line_no, line};
