@@ -281,6 +281,22 @@ bool wait_for_first_row(const std::string& csv, pid_t pid) {
   return false;
 }
 
+// The peak RSS a streamed basin stays under. AddressSanitizer's shadow memory and its
+// quarantine of freed blocks (256 MB by default) add to every process: 144-145 MB was
+// measured under ASan for 500^2 and 10^4^2 grids alike (10 MB in Release). Results held for
+// the whole 10^8 grid would still be 1.6 GB, far above either bound.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kStreamedPeakKiB = 512L * 1024;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr long kStreamedPeakKiB = 512L * 1024;
+#else
+constexpr long kStreamedPeakKiB = 128L * 1024;
+#endif
+#else
+constexpr long kStreamedPeakKiB = 128L * 1024;
+#endif
+
 // A grid of side x side points, too large to finish in the test, stopped by `signal` once
 // its first row is in the temporary; the file must be the grid's first rows, then the
 // interrupted line, and the process's memory must not grow with the grid.
@@ -304,7 +320,7 @@ void check_interrupt(int signal, int expected_code, int side) {
   // Rows are streamed a block (2^14 points, 256 KiB) at a time: the process stays near
   // its own ~10 MB, where results held for the whole grid would take 16 bytes a point
   // (1.6 GB for 10^8).
-  EXPECT_LT(usage.ru_maxrss, 128L * 1024) << "peak RSS (KiB) of a " << n << " x " << n << " basin";
+  EXPECT_LT(usage.ru_maxrss, kStreamedPeakKiB) << "peak RSS (KiB) of a " << n << " x " << n << " basin";
   const std::vector<std::string> lines = file_lines(csv);
   const std::size_t row = first_row(lines, points);
   ASSERT_GE(lines.size(), row + 1);
