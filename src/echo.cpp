@@ -11,32 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-// The length of the well-formed UTF-8 sequence at text[i] (Unicode 15, Table 3-7: no
-// overlong forms, no surrogates, nothing above U+10FFFF), or 0 if there is none;
-// `code_point` receives its value.
-std::size_t utf8_length(const std::string& text, std::size_t i, char32_t* code_point) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
-  const unsigned char b0 = byte(0);
-  if (b0 < 0x80) {
-    *code_point = b0;
-    return 1;
-  }
-  std::size_t n;
-  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
-  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
-  else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
-  else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
-  else return 0;
-  if (i + n > text.size() || byte(1) < lo || byte(1) > hi) return 0;
-  char32_t c = b0 & (0x7F >> n);
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(k) & 0xC0) != 0x80) return 0;
-    c = (c << 6) | (byte(k) & 0x3F);
-  }
-  *code_point = c;
-  return n;
-}
-
 // Characters that would break or disguise a one-line message: the C0 and C1 controls and
 // DEL, the line and paragraph separators, the bidirectional controls (which reorder what
 // a terminal shows), the byte-order mark.
@@ -53,7 +27,7 @@ bool printable(char32_t c) {
 // inside quotes also the quote and the backslash.
 std::size_t append_escaped(std::string& out, const std::string& text, std::size_t i, bool quoted) {
   char32_t c = 0;
-  const std::size_t n = utf8_length(text, i, &c);
+  const std::size_t n = utf8_sequence_length(text, i, &c);
   char buffer[12];
   if (n == 0) {
     std::snprintf(buffer, sizeof buffer, "\\x%02x", static_cast<unsigned char>(text[i]));
@@ -106,6 +80,30 @@ std::string scalar_text(const json& v) {
 }
 
 }  // namespace
+
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i, char32_t* code_point) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+  const unsigned char b0 = byte(0);
+  if (b0 < 0x80) {
+    if (code_point) *code_point = b0;
+    return 1;
+  }
+  std::size_t n;
+  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
+  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
+  else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+  else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+  else return 0;
+  if (i + n > text.size() || byte(1) < lo || byte(1) > hi) return 0;
+  char32_t c = b0 & (0x7F >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(k) & 0xC0) != 0x80) return 0;
+    c = (c << 6) | (byte(k) & 0x3F);
+  }
+  if (code_point) *code_point = c;
+  return n;
+}
+
 
 std::string echo_text(const std::string& text) {
   bool cut = false;

@@ -13,6 +13,11 @@
 
 namespace gaitcycle {
 
+/// The length of the well-formed UTF-8 sequence at text[i] (Unicode 15, Table 3-7: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or 0 if none starts there;
+/// `code_point`, if given, receives its value.
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i, char32_t* code_point = nullptr);
+
 /// Characters of a value echoed in a message: enough to recognise it, short enough that
 /// every message stays one readable line.
 inline constexpr std::size_t kEchoLimit = 80;

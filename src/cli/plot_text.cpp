@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "echo.hpp"
 #include "format.hpp"
 
 namespace gaitcycle::cli {
@@ -24,29 +25,6 @@ std::string letter(const std::string& word) {
   return it == greek().end() ? enhanced_literal(word) : it->second;
 }
 
-// Bytes of the valid UTF-8 character at text[i] (RFC 3629: no overlong forms, no
-// surrogates, at most U+10FFFF), or 0 if none starts there.
-std::size_t utf8_character_length(const std::string& text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // the second byte's range
-  if (c >= 0xC2 && c <= 0xDF) n = 2;
-  else if (c == 0xE0) n = 3, lo = 0xA0;
-  else if (c >= 0xE1 && c <= 0xEC) n = 3;
-  else if (c == 0xED) n = 3, hi = 0x9F;
-  else if (c >= 0xEE && c <= 0xEF) n = 3;
-  else if (c == 0xF0) n = 4, lo = 0x90;
-  else if (c >= 0xF1 && c <= 0xF3) n = 4;
-  else if (c == 0xF4) n = 4, hi = 0x8F;
-  else return 0;
-  if (i + n > text.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  return n;
-}
-
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(' ');
   const auto b = s.find_last_not_of(' ');
@@ -60,7 +38,7 @@ std::string gp_safe_text(const std::string& text) {
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = utf8_character_length(text, i);
+    const std::size_t length = utf8_sequence_length(text, i);
     const auto c = static_cast<unsigned char>(text[i]);
     if (length == 0 || (length == 1 && (c < 0x20 || c == 0x7f))) {
       out += kReplacement;
